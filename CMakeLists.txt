@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(skinning_practice LANGUAGES CXX)
+
+# Practice 10, skeletal animation: the student kit, the reference solution, the framework they share,
+# the offline asset generator, tests and benchmarks. See README.md for the layout.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SKINNING_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SKINNING_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SKINNING_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SKINNING_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# pkg-config rather than OpenImageIO's CMake config: Debian's config names OpenCV headers and
+# command-line tools that the library itself does not need.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Where the programs find shaders and assets when no flag says otherwise: the source tree, so that a
+# student's edit to a shader shows at the next run without a rebuild.
+set(SKINNING_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(framework)
+add_subdirectory(student)
+add_subdirectory(reference)
+add_subdirectory(tools)
+
+if(SKINNING_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SKINNING_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,40 @@
+# The framework: what students use but do not edit.
+#   skinning_core  maths and model data, loading and validation: pure functions, no OpenGL
+#   skinning_gl    OpenGL plumbing (function loading, contexts, shaders, meshes, images) and the app
+# The app calls the stage functions of stages.hpp; each program links one implementation of them
+# (student/ or reference/).
+
+add_library(skinning_core STATIC
+  math/bone_pose.cpp
+  model/load_model.cpp
+  model/save_model.cpp
+)
+target_include_directories(skinning_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skinning_core PUBLIC glm::glm)
+
+add_library(skinning_gl STATIC
+  gl/gl.cpp
+  gl/gpu_mesh.cpp
+  gl/headless_context.cpp
+  gl/image_file.cpp
+  gl/render_target.cpp
+  gl/shader.cpp
+  app/animation.cpp
+  app/camera.cpp
+  app/headless_run.cpp
+  app/options.cpp
+  app/scene_renderer.cpp
+  app/skeleton_lines.cpp
+  app/window_run.cpp
+)
+target_include_directories(skinning_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skinning_gl PUBLIC skinning_core glfw PkgConfig::OSMESA PkgConfig::OIIO)
+
+# One program per implementation of the stages: `stages` is an OBJECT library with stages.cpp,
+# `vertex_shader` the default skinning shader, relative to the source root.
+function(skinning_program name stages vertex_shader)
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/framework/app/main.cpp)
+  target_link_libraries(${name} PRIVATE ${stages} skinning_gl)
+  target_compile_definitions(${name} PRIVATE SKINNING_PROGRAM="${name}"
+    SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" SKINNING_VERTEX_SHADER="${vertex_shader}")
+endfunction()

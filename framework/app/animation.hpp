@@ -1,0 +1,17 @@
+#pragma once
+// How the app puts the stage functions together: the same order the slides build them up in.
+
+#include "model/model.hpp"
+
+#include <vector>
+
+namespace fw {
+
+// Stage 1 alone: one of the fixed poses, composed down the hierarchy.
+std::vector<bone_pose> static_pose(const model& m, int pose_index);
+
+// Stages 4, 5 and 1: the poses around `time` (one pose per time unit), eased, interpolated bone by
+// bone, then composed.
+std::vector<bone_pose> animate(const model& m, float time);
+
+} // namespace fw

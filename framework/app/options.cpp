@@ -1,0 +1,98 @@
+#include "app/options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace fw {
+namespace {
+
+float parse_float(const std::string& text, const std::string& flag) {
+    float value = 0.f;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        throw usage_error(flag + ": '" + text + "' is not a number");
+    return value;
+}
+
+int parse_int(const std::string& text, const std::string& flag, int min, int max) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value < min || value > max)
+        throw usage_error(flag + ": '" + text + "' is not a whole number from " + std::to_string(min) + " to " +
+                          std::to_string(max));
+    return value;
+}
+
+std::vector<float> parse_times(const std::string& text, const std::string& flag) {
+    std::vector<float> times;
+    std::istringstream items(text);
+    std::string item;
+    while (std::getline(items, item, ',')) times.push_back(parse_float(item, flag));
+    if (times.empty()) throw usage_error(flag + ": give at least one time, e.g. 0,1.5,2.25");
+    return times;
+}
+
+void parse_size(const std::string& text, app_options& options) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) throw usage_error("--size: '" + text + "' is not WIDTHxHEIGHT, e.g. 512x512");
+    options.width = parse_int(text.substr(0, x), "--size", 16, 8192);
+    options.height = parse_int(text.substr(x + 1), "--size", 16, 8192);
+}
+
+} // namespace
+
+app_options parse_options(const std::vector<std::string>& args) {
+    app_options options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& flag = args[i];
+        // Flags with a value take the next argument.
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) throw usage_error(flag + " needs a value");
+            return args[++i];
+        };
+        if (flag == "--help" || flag == "-h") options.help = true;
+        else if (flag == "--render") options.render_times = parse_times(value(), flag);
+        else if (flag == "--render-poses") options.render_poses = true;
+        else if (flag == "--size") parse_size(value(), options);
+        else if (flag == "--out") options.out_dir = value();
+        else if (flag == "--pose") options.pose = parse_int(value(), flag, 0, 5);
+        else if (flag == "--frames") options.frames = parse_int(value(), flag, 1, 1000000);
+        else if (flag == "--screenshot") options.screenshot = value();
+        else if (flag == "--skeleton") options.skeleton = true;
+        else if (flag == "--wireframe") options.wireframe = true;
+        else if (flag == "--assets") options.assets = value();
+        else if (flag == "--shader") options.vertex_shader = value();
+        else throw usage_error("unknown argument '" + flag + "'");
+    }
+    if (options.headless() && (options.frames || !options.screenshot.empty() || options.pose))
+        throw usage_error("--render/--render-poses are headless; --frames, --screenshot and --pose are for the window");
+    return options;
+}
+
+std::string usage(const std::string& program) {
+    return "usage: " + program + R"( [options]
+
+With no options: open a window and play the animation.
+Window keys: mouse drag or arrow keys orbit, scroll or +/- zoom, space pause, , and . step the time,
+1-6 show static pose poses[0]..poses[5], 0 back to the animation, S skeleton, W wireframe, Esc quit.
+
+Headless (OSMesa, no display needed):
+  --render T1,T2,...   render these times to PNG files (time 1.5 = halfway from poses[1] to poses[2])
+  --render-poses       render the six static poses (stage 1 only) to PNG files
+  --size WxH           image size (default 512x512)
+  --out DIR            output folder (default renders)
+Window:
+  --pose K             start on static pose poses[K] (0-5)
+  --frames N           render N frames, then exit
+  --screenshot FILE    save the last frame to FILE (PNG)
+Both:
+  --skeleton           draw the skeleton over the mesh
+  --wireframe          draw the mesh as wireframe
+  --assets DIR         the model's folder (default: the project's assets/human)
+  --shader FILE        the skinning vertex shader (default: this program's own)
+  --help               this text
+)";
+}
+
+} // namespace fw

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project needs; does nothing when they are all present.
+# Runs as root, or through sudo on a student's own machine.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libglm-dev            # maths: vectors, matrices, quaternions
+  libglfw3-dev          # the window
+  libgl-dev libosmesa6-dev mesa-common-dev  # OpenGL headers, headless rendering (llvmpipe)
+  libopenimageio-dev openimageio-tools  # PNG files and image comparison; oiiotool/idiff for looking
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth            # the window test runs under a virtual X server
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo_cmd=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

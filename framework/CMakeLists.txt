@@ -19,6 +19,7 @@ add_library(skinning_gl STATIC
   gl/image_file.cpp
   gl/render_target.cpp
   gl/shader.cpp
+  gl/vertex_capture.cpp
   app/animation.cpp
   app/camera.cpp
   app/headless_run.cpp

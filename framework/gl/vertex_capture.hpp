@@ -1,0 +1,23 @@
+#pragma once
+// Reads back what a skinning vertex shader computes for every vertex, through transform feedback:
+// its world-space `position` and `normal` outputs. The tests compare these with skinning on the
+// CPU; the grader compares a student's shader with the reference's.
+
+#include "gl/gpu_mesh.hpp"
+
+#include <vector>
+
+namespace fw {
+
+struct captured_vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+};
+
+// The varyings a program must be linked with (link_program's feedback_varyings) to be captured.
+inline const std::vector<const char*> capture_varyings = {"position", "normal"};
+
+// Runs `program` (in use, uniforms set) over every vertex of `mesh` with rasterisation off.
+std::vector<captured_vertex> capture_vertices(const gpu_mesh& mesh);
+
+} // namespace fw

@@ -1,0 +1,33 @@
+#pragma once
+// Reads a model in the course's 2021 layout (assets/FORMAT.md) and validates every field.
+// A bad file is rejected with an asset_error whose message names the file (the path as given),
+// what is wrong and where: the record and its byte offset, e.g.
+//   "assets/human/mesh.bin: vertex 1234 (byte 34560): bone weights sum to 200 (200 + 0), expected 255"
+// The loaded values are exactly the file's values: nothing is normalised or clamped.
+
+#include "model/model.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace fw {
+
+// A missing, unreadable, malformed or out-of-range asset file.
+struct asset_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// skeleton.bin: 1 to max_bones bones, topologically sorted, bone 0 the only root.
+std::vector<bone> load_skeleton(const std::filesystem::path& file);
+
+// mesh.bin: bone ids are checked against `bone_count` (1 to max_bones, else std::invalid_argument).
+mesh load_mesh(const std::filesystem::path& file, int bone_count);
+
+// pose_<i>.bin: must hold exactly `bone_count` (1 to max_bones, else std::invalid_argument) records.
+pose load_pose(const std::filesystem::path& file, int bone_count);
+
+// skeleton.bin, mesh.bin and pose_0.bin .. pose_5.bin from `folder` (names in asset_format.hpp).
+model load_model(const std::filesystem::path& folder);
+
+} // namespace fw

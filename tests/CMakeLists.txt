@@ -1,12 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per file; `libs` are what it links besides GoogleTest.
+# One test program per file; LIBS are what it links besides GoogleTest, DEFINITIONS extra
+# preprocessor definitions (such as the path of a program the test runs).
 function(skinning_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;DEFINITIONS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" ${ARG_DEFINITIONS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+skinning_test(test_bone_pose LIBS skinning_core)
+skinning_test(test_reference_stages LIBS reference_stages skinning_gl)
+skinning_test(test_reference_skinning LIBS reference_stages skinning_gl)
+set(program_paths REFERENCE_PROGRAM="$<TARGET_FILE:skinning_reference>" STUDENT_PROGRAM="$<TARGET_FILE:skinning_student>")
+skinning_test(test_headless_render LIBS skinning_gl DEFINITIONS ${program_paths})
+skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
+skinning_test(test_loader LIBS skinning_core GTest::gmock)

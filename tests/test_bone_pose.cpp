@@ -28,7 +28,9 @@ TEST(BonePose, AppliesScaleRotationThenTranslation) {
     expect_near({0, 2, 0}, apply_to_direction(p, {1, 0, 0}));
 }
 
-TEST(BonePose, IdentityLeavesPointsAlone) { expect_near({3, -4, 5}, apply(bone_pose{}, {3, -4, 5})); }
+TEST(BonePose, IdentityLeavesPointsAlone) {
+    expect_near({3, -4, 5}, apply(bone_pose{}, {3, -4, 5}));
+}
 
 TEST(BonePose, CompositionAppliesTheRightOperandFirst) {
     const bone_pose a = quarter_turn_z(2.f, {1, 0, 0});

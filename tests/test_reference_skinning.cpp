@@ -19,7 +19,7 @@ namespace {
 const std::filesystem::path source_dir = SKINNING_SOURCE_DIR;
 
 class ReferenceGl : public testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() { context = std::make_unique<fw::headless_context>(); }
     static void TearDownTestSuite() { context.reset(); }
 
@@ -94,7 +94,8 @@ TEST_F(ReferenceGl, Stage3ShaderMatchesSkinningOnTheCpu) {
         m.vertices.push_back(v);
     }
     const auto poses = some_bone_poses(bone_count, random);
-    const glm::mat4 model = glm::rotate(glm::translate(glm::mat4(1.f), {0.5f, -1.f, 2.f}), 0.7f, glm::vec3(1, 0, 0));
+    const glm::mat4 model =
+        glm::rotate(glm::translate(glm::mat4(1.f), {0.5f, -1.f, 2.f}), 0.7f, glm::vec3(1, 0, 0));
 
     const fw::gpu_mesh gpu(m);
     const GLuint program = capture_program();

@@ -11,7 +11,9 @@ namespace {
 constexpr float eps = 1e-5f;
 const glm::vec3 z_axis{0, 0, 1};
 
-bone_pose turn_z(float degrees) { return {glm::angleAxis(glm::radians(degrees), z_axis), 1.f, glm::vec3(0.f)}; }
+bone_pose turn_z(float degrees) {
+    return {glm::angleAxis(glm::radians(degrees), z_axis), 1.f, glm::vec3(0.f)};
+}
 
 float angle_between(const glm::quat& a, const glm::quat& b) {
     return glm::degrees(2.f * std::acos(std::min(1.f, std::abs(glm::dot(a, b)))));
@@ -22,7 +24,9 @@ float angle_between(const glm::quat& a, const glm::quat& b) {
 TEST(Stage1ComposePose, RootCopiesAndChildrenMultiplyTheirParentOnTheLeft) {
     // A chain root -> 1 -> 2 and a second child of the root; bone 2's parent is 1.
     const std::vector<bone> bones{{-1, {}, {}}, {0, {}, {}}, {1, {}, {}}, {0, {}, {}}};
-    const pose local{{glm::quat(1, 0, 0, 0), 1.f, {1, 0, 0}}, turn_z(90), {glm::quat(1, 0, 0, 0), 2.f, {0, 1, 0}},
+    const pose local{{glm::quat(1, 0, 0, 0), 1.f, {1, 0, 0}},
+                     turn_z(90),
+                     {glm::quat(1, 0, 0, 0), 2.f, {0, 1, 0}},
                      {glm::quat(1, 0, 0, 0), 1.f, {0, 0, 5}}};
     const auto global = compose_pose(bones, local);
     ASSERT_EQ(global.size(), 4u);
@@ -69,11 +73,11 @@ TEST_P(Stage4ChoosePoses, PicksPosesAndParameter) {
 INSTANTIATE_TEST_SUITE_P(Times, Stage4ChoosePoses,
                          testing::Values(blend_case{0.f, 0, 1, 0.f}, blend_case{0.25f, 0, 1, 0.25f},
                                          blend_case{1.f, 1, 2, 0.f}, blend_case{4.75f, 4, 5, 0.75f},
-                                         blend_case{5.5f, 5, 0, 0.5f},        // the last pose flows into the first
-                                         blend_case{6.f, 0, 1, 0.f},          // wrapped around
-                                         blend_case{13.5f, 1, 2, 0.5f},       // twice around
-                                         blend_case{1000.25f, 4, 5, 0.25f},   // large: 1000 = 166 * 6 + 4
-                                         blend_case{-0.5f, 5, 0, 0.5f}));     // before the start
+                                         blend_case{5.5f, 5, 0, 0.5f},  // the last pose flows into the first
+                                         blend_case{6.f, 0, 1, 0.f},    // wrapped around
+                                         blend_case{13.5f, 1, 2, 0.5f}, // twice around
+                                         blend_case{1000.25f, 4, 5, 0.25f}, // large: 1000 = 166 * 6 + 4
+                                         blend_case{-0.5f, 5, 0, 0.5f}));   // before the start
 
 TEST(Stage4Interpolate, EndsAreThePoses) {
     const bone_pose a{turn_z(10).rotation, 1.f, {1, 2, 3}}, b{turn_z(80).rotation, 2.f, {3, 2, 1}};

@@ -6,8 +6,8 @@
 namespace fw {
 
 struct orbit_camera {
-    float yaw = 0.f;         // radians about the vertical axis; 0 looks at the figure's front
-    float pitch = 0.12f;     // radians above the horizon
+    float yaw = 0.f;     // radians about the vertical axis; 0 looks at the figure's front
+    float pitch = 0.12f; // radians above the horizon
     float distance = 2.9f;
     glm::vec3 target{0.f, 0.85f, 0.f};
     float fov_y = glm::radians(45.f);

@@ -19,8 +19,8 @@ int parse_int(const std::string& text, const std::string& flag, int min, int max
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (error != std::errc() || end != text.data() + text.size() || value < min || value > max)
-        throw usage_error(flag + ": '" + text + "' is not a whole number from " + std::to_string(min) + " to " +
-                          std::to_string(max));
+        throw usage_error(flag + ": '" + text + "' is not a whole number from " + std::to_string(min) +
+                          " to " + std::to_string(max));
     return value;
 }
 
@@ -51,22 +51,36 @@ app_options parse_options(const std::vector<std::string>& args) {
             if (i + 1 >= args.size()) throw usage_error(flag + " needs a value");
             return args[++i];
         };
-        if (flag == "--help" || flag == "-h") options.help = true;
-        else if (flag == "--render") options.render_times = parse_times(value(), flag);
-        else if (flag == "--render-poses") options.render_poses = true;
-        else if (flag == "--size") parse_size(value(), options);
-        else if (flag == "--out") options.out_dir = value();
-        else if (flag == "--pose") options.pose = parse_int(value(), flag, 0, 5);
-        else if (flag == "--frames") options.frames = parse_int(value(), flag, 1, 1000000);
-        else if (flag == "--screenshot") options.screenshot = value();
-        else if (flag == "--skeleton") options.skeleton = true;
-        else if (flag == "--wireframe") options.wireframe = true;
-        else if (flag == "--assets") options.assets = value();
-        else if (flag == "--shader") options.vertex_shader = value();
-        else throw usage_error("unknown argument '" + flag + "'");
+        if (flag == "--help" || flag == "-h")
+            options.help = true;
+        else if (flag == "--render")
+            options.render_times = parse_times(value(), flag);
+        else if (flag == "--render-poses")
+            options.render_poses = true;
+        else if (flag == "--size")
+            parse_size(value(), options);
+        else if (flag == "--out")
+            options.out_dir = value();
+        else if (flag == "--pose")
+            options.pose = parse_int(value(), flag, 0, 5);
+        else if (flag == "--frames")
+            options.frames = parse_int(value(), flag, 1, 1000000);
+        else if (flag == "--screenshot")
+            options.screenshot = value();
+        else if (flag == "--skeleton")
+            options.skeleton = true;
+        else if (flag == "--wireframe")
+            options.wireframe = true;
+        else if (flag == "--assets")
+            options.assets = value();
+        else if (flag == "--shader")
+            options.vertex_shader = value();
+        else
+            throw usage_error("unknown argument '" + flag + "'");
     }
     if (options.headless() && (options.frames || !options.screenshot.empty() || options.pose))
-        throw usage_error("--render/--render-poses are headless; --frames, --screenshot and --pose are for the window");
+        throw usage_error(
+            "--render/--render-poses are headless; --frames, --screenshot and --pose are for the window");
     return options;
 }
 

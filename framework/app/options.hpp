@@ -13,7 +13,7 @@ struct app_options {
     // Headless: --render T1,T2,... writes one PNG per time; --render-poses one per static pose.
     std::vector<float> render_times;
     bool render_poses = false;
-    int width = 512, height = 512;    // --size WxH
+    int width = 512, height = 512;             // --size WxH
     std::filesystem::path out_dir = "renders"; // --out DIR
 
     // Window: --pose K starts on static pose poses[K] (0..5); --frames N exits after N frames;

@@ -7,7 +7,8 @@
 
 namespace fw {
 
-static void set_matrices(GLuint program, const glm::mat4& model, const glm::mat4& view, const glm::mat4& projection) {
+static void set_matrices(GLuint program, const glm::mat4& model, const glm::mat4& view,
+                         const glm::mat4& projection) {
     glUniformMatrix4fv(glGetUniformLocation(program, "model"), 1, GL_FALSE, glm::value_ptr(model));
     glUniformMatrix4fv(glGetUniformLocation(program, "view"), 1, GL_FALSE, glm::value_ptr(view));
     glUniformMatrix4fv(glGetUniformLocation(program, "projection"), 1, GL_FALSE, glm::value_ptr(projection));

@@ -18,9 +18,10 @@ struct draw_options {
 };
 
 class scene_renderer {
-public:
+  public:
     // Compiles the programs (throws shader_error with the file and line) and uploads the mesh.
-    scene_renderer(const model& m, const std::filesystem::path& vertex_shader, const std::filesystem::path& shader_dir);
+    scene_renderer(const model& m, const std::filesystem::path& vertex_shader,
+                   const std::filesystem::path& shader_dir);
     ~scene_renderer();
     scene_renderer(const scene_renderer&) = delete;
     scene_renderer& operator=(const scene_renderer&) = delete;
@@ -29,8 +30,9 @@ public:
     void draw(const std::vector<bone_pose>& bone_poses, const orbit_camera& camera, int width, int height,
               const draw_options& options);
 
-private:
-    void draw_skeleton(const std::vector<bone_pose>& bone_poses, const glm::mat4& view, const glm::mat4& projection);
+  private:
+    void draw_skeleton(const std::vector<bone_pose>& bone_poses, const glm::mat4& view,
+                       const glm::mat4& projection);
 
     const model& model_;
     gpu_mesh mesh_;

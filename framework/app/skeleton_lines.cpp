@@ -2,7 +2,8 @@
 
 namespace fw {
 
-std::vector<line_vertex> skeleton_lines(const std::vector<bone>& bones, const std::vector<bone_pose>& bone_poses) {
+std::vector<line_vertex> skeleton_lines(const std::vector<bone>& bones,
+                                        const std::vector<bone_pose>& bone_poses) {
     std::vector<line_vertex> lines;
     const glm::vec3 parent_color{1.f, 0.85f, 0.2f}, child_color{1.f, 0.3f, 0.1f};
     for (std::size_t i = 0; i < bones.size() && i < bone_poses.size(); ++i) {

@@ -14,6 +14,7 @@ struct line_vertex {
 
 // Two vertices per bone that has a parent, in model space. A joint moves with its own bone's
 // transform: bone_poses[i] applied to bones[i].offset.
-std::vector<line_vertex> skeleton_lines(const std::vector<bone>& bones, const std::vector<bone_pose>& bone_poses);
+std::vector<line_vertex> skeleton_lines(const std::vector<bone>& bones,
+                                        const std::vector<bone_pose>& bone_poses);
 
 } // namespace fw

@@ -25,26 +25,56 @@ struct view_state {
     double last_x = 0.0, last_y = 0.0;
 };
 
-view_state& state_of(GLFWwindow* window) { return *static_cast<view_state*>(glfwGetWindowUserPointer(window)); }
+view_state& state_of(GLFWwindow* window) {
+    return *static_cast<view_state*>(glfwGetWindowUserPointer(window));
+}
 
 void on_key(GLFWwindow* window, int key, int, int action, int) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     view_state& s = state_of(window);
     const float step = 0.08f;
     switch (key) {
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    case GLFW_KEY_SPACE: s.paused = !s.paused; break;
-    case GLFW_KEY_LEFT: s.camera.orbit(-step, 0.f); break;
-    case GLFW_KEY_RIGHT: s.camera.orbit(step, 0.f); break;
-    case GLFW_KEY_UP: s.camera.orbit(0.f, step); break;
-    case GLFW_KEY_DOWN: s.camera.orbit(0.f, -step); break;
-    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: s.camera.zoom(0.9f); break;
-    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: s.camera.zoom(1.1f); break;
-    case GLFW_KEY_COMMA: s.time -= 0.1; break;
-    case GLFW_KEY_PERIOD: s.time += 0.1; break;
-    case GLFW_KEY_S: s.draw.skeleton = !s.draw.skeleton; break;
-    case GLFW_KEY_W: s.draw.wireframe = !s.draw.wireframe; break;
-    case GLFW_KEY_0: s.static_pose = -1; break;
+    case GLFW_KEY_ESCAPE:
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        break;
+    case GLFW_KEY_SPACE:
+        s.paused = !s.paused;
+        break;
+    case GLFW_KEY_LEFT:
+        s.camera.orbit(-step, 0.f);
+        break;
+    case GLFW_KEY_RIGHT:
+        s.camera.orbit(step, 0.f);
+        break;
+    case GLFW_KEY_UP:
+        s.camera.orbit(0.f, step);
+        break;
+    case GLFW_KEY_DOWN:
+        s.camera.orbit(0.f, -step);
+        break;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+        s.camera.zoom(0.9f);
+        break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+        s.camera.zoom(1.1f);
+        break;
+    case GLFW_KEY_COMMA:
+        s.time -= 0.1;
+        break;
+    case GLFW_KEY_PERIOD:
+        s.time += 0.1;
+        break;
+    case GLFW_KEY_S:
+        s.draw.skeleton = !s.draw.skeleton;
+        break;
+    case GLFW_KEY_W:
+        s.draw.wireframe = !s.draw.wireframe;
+        break;
+    case GLFW_KEY_0:
+        s.static_pose = -1;
+        break;
     default:
         if (key >= GLFW_KEY_1 && key <= GLFW_KEY_6) s.static_pose = key - GLFW_KEY_1;
     }
@@ -64,14 +94,17 @@ void on_cursor(GLFWwindow* window, double x, double y) {
     s.last_x = x, s.last_y = y;
 }
 
-void on_scroll(GLFWwindow* window, double, double dy) { state_of(window).camera.zoom(std::pow(0.9f, static_cast<float>(dy))); }
+void on_scroll(GLFWwindow* window, double, double dy) {
+    state_of(window).camera.zoom(std::pow(0.9f, static_cast<float>(dy)));
+}
 
 // Owns the GLFW library and the window, so that every way out of run_window cleans up.
 struct glfw_window {
     GLFWwindow* handle = nullptr;
     glfw_window(const std::string& title) {
         glfwSetErrorCallback([](int, const char* text) { std::cerr << "GLFW: " << text << '\n'; });
-        if (!glfwInit()) throw std::runtime_error("cannot start GLFW (is there a display? headless: use --render)");
+        if (!glfwInit())
+            throw std::runtime_error("cannot start GLFW (is there a display? headless: use --render)");
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -132,12 +165,13 @@ int run_window(const model& m, const app_options& options, const std::string& ti
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, width, height);
             const float t = static_cast<float>(state.time);
-            renderer.draw(state.static_pose >= 0 ? static_pose(m, state.static_pose) : animate(m, t), state.camera,
-                          width, height, state.draw);
+            renderer.draw(state.static_pose >= 0 ? static_pose(m, state.static_pose) : animate(m, t),
+                          state.camera, width, height, state.draw);
         }
         ++frame, ++fps_frames;
         const bool last_frame = options.frames && frame >= *options.frames;
-        if (last_frame && !options.screenshot.empty()) write_image(options.screenshot, read_window(width, height));
+        if (last_frame && !options.screenshot.empty())
+            write_image(options.screenshot, read_window(width, height));
         glfwSwapBuffers(window.handle);
         glfwPollEvents();
 
@@ -145,7 +179,8 @@ int run_window(const model& m, const app_options& options, const std::string& ti
             fps = fps_frames / (now - fps_start);
             fps_start = now, fps_frames = 0;
             char text[160];
-            const std::string shown = state.static_pose >= 0 ? "pose " + std::to_string(state.static_pose) : "t = ";
+            const std::string shown =
+                state.static_pose >= 0 ? "pose " + std::to_string(state.static_pose) : "t = ";
             std::snprintf(text, sizeof text, "%s - %s%s - %.0f fps%s", title.c_str(), shown.c_str(),
                           state.static_pose >= 0 ? "" : std::to_string(state.time).substr(0, 5).c_str(), fps,
                           state.paused ? " - paused" : "");

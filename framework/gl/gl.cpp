@@ -13,7 +13,7 @@ namespace fw {
 
 void load_gl_functions(gl_proc_loader load) {
 #define X(name, type)                                                                                        \
-    fwgl::name = reinterpret_cast<type>(load(#name));                                                       \
+    fwgl::name = reinterpret_cast<type>(load(#name));                                                        \
     if (!fwgl::name) throw std::runtime_error("OpenGL function " #name " is not available");
 #include "gl/gl_functions.inc"
 #undef X

@@ -8,7 +8,7 @@
 namespace fw {
 
 class gpu_mesh {
-public:
+  public:
     explicit gpu_mesh(const mesh& m);
     ~gpu_mesh();
     gpu_mesh(const gpu_mesh&) = delete;
@@ -18,7 +18,7 @@ public:
     void draw_points() const; // one point per vertex, for transform feedback
     GLsizei vertex_count() const { return vertex_count_; }
 
-private:
+  private:
     GLuint vao_ = 0, vertex_buffer_ = 0, index_buffer_ = 0;
     GLsizei vertex_count_ = 0, index_count_ = 0;
 };

@@ -9,9 +9,17 @@
 namespace fw {
 
 headless_context::headless_context() {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context_) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
     buffer_.resize(4);
@@ -22,6 +30,8 @@ headless_context::headless_context() {
     load_gl_functions([](const char* name) { return reinterpret_cast<gl_proc>(OSMesaGetProcAddress(name)); });
 }
 
-headless_context::~headless_context() { OSMesaDestroyContext(context_); }
+headless_context::~headless_context() {
+    OSMesaDestroyContext(context_);
+}
 
 } // namespace fw

@@ -10,7 +10,7 @@ struct osmesa_context;
 namespace fw {
 
 class headless_context {
-public:
+  public:
     // Creates the context, makes it current and loads the GL functions. Throws std::runtime_error
     // when OSMesa cannot give a 3.3 core context.
     headless_context();
@@ -18,7 +18,7 @@ public:
     headless_context(const headless_context&) = delete;
     headless_context& operator=(const headless_context&) = delete;
 
-private:
+  private:
     osmesa_context* context_ = nullptr;
     std::vector<unsigned char> buffer_; // OSMesa wants a default framebuffer; we draw into FBOs
 };

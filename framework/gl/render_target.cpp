@@ -38,8 +38,8 @@ render_target::render_target(int width, int height, int samples) : width_(width)
     const GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
     if (multisample_status != GL_FRAMEBUFFER_COMPLETE || resolve_status != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                                 " is not complete");
+        throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " is not complete");
 }
 
 render_target::~render_target() {

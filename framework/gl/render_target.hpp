@@ -20,19 +20,19 @@ struct image {
 void flip_rows(image& img);
 
 class render_target {
-public:
+  public:
     render_target(int width, int height, int samples = 4);
     ~render_target();
     render_target(const render_target&) = delete;
     render_target& operator=(const render_target&) = delete;
 
-    void bind();       // draw into it, with the viewport set to its size
-    image read();      // resolves the samples and reads the pixels back
+    void bind();  // draw into it, with the viewport set to its size
+    image read(); // resolves the samples and reads the pixels back
 
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     int width_, height_;
     GLuint multisample_fbo_ = 0, resolve_fbo_ = 0;
     GLuint renderbuffers_[3] = {0, 0, 0}; // multisampled colour, multisampled depth, resolved colour

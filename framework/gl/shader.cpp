@@ -26,20 +26,33 @@ std::string format_shader_log(const std::string& log, const std::string& file) {
     return result;
 }
 
+namespace {
+
+// The status and log of a shader or of a program: the two have twin query functions.
+template <class GetStatus, class GetLog>
+std::string failure_log(GLuint object, GLenum status_name, GetStatus get_status, GetLog get_log) {
+    GLint ok = GL_FALSE;
+    get_status(object, status_name, &ok);
+    if (ok == GL_TRUE) return {};
+    GLint length = 0;
+    get_status(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    get_log(object, length, nullptr, log.data());
+    log.resize(std::char_traits<char>::length(log.c_str()));
+    return log.empty() ? "(the driver gave no log)" : log;
+}
+
+} // namespace
+
 GLuint compile_shader(GLenum type, const std::string& source, const std::string& file) {
     const GLuint shader = glCreateShader(type);
     const char* text = source.c_str();
     glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
+    const std::string log = failure_log(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog);
+    if (!log.empty()) {
         glDeleteShader(shader);
-        throw shader_error(format_shader_log(log.c_str(), file) + file + ": shader does not compile");
+        throw shader_error(format_shader_log(log, file) + file + ": shader does not compile");
     }
     return shader;
 }
@@ -61,15 +74,10 @@ GLuint link_program(const std::vector<GLuint>& shaders, const std::string& name,
                                     feedback_varyings.data(), GL_INTERLEAVED_ATTRIBS);
     glLinkProgram(program);
     for (GLuint s : shaders) glDeleteShader(s);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program, length, nullptr, log.data());
+    const std::string log = failure_log(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog);
+    if (!log.empty()) {
         glDeleteProgram(program);
-        throw shader_error(name + ": program does not link:\n" + log.c_str());
+        throw shader_error(name + ": program does not link:\n" + log);
     }
     return program;
 }

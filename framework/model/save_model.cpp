@@ -13,7 +13,7 @@ namespace {
 
 // Little-endian bytes, whatever the host: the files must be identical on every machine.
 class byte_writer {
-public:
+  public:
     void u8(std::uint8_t v) { bytes_.push_back(static_cast<char>(v)); }
     void u32(std::uint32_t v) {
         for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
@@ -29,7 +29,7 @@ public:
         if (!out) throw std::runtime_error(path.string() + ": cannot write the file");
     }
 
-private:
+  private:
     std::string bytes_;
 };
 

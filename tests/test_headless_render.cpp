@@ -1,0 +1,143 @@
+// Headless rendering of the committed model through OSMesa, by the real programs: the images show
+// a figure inside the frame, the same moment gives the same bytes, different moments differ.
+
+#include "gl/image_file.hpp"
+#include "support/image_checks.hpp"
+#include "support/run_program.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::quoted;
+using test_support::run_program;
+
+class HeadlessRender : public testing::Test {
+  protected:
+    void SetUp() override {
+        dir =
+            fs::temp_directory_path() /
+            ("skinning-render-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
+             "-" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+    }
+    void TearDown() override {
+        if (!HasFailure()) fs::remove_all(dir); // kept for a look when a test fails
+    }
+
+    // Renders `times` with a program into `out` and returns what it printed.
+    std::string render(const std::string& program, const std::string& times, const fs::path& out,
+                       const std::string& extra = "") {
+        const auto r = run_program(quoted(program) + " --render " + times + " --size 256x256 --out " +
+                                   quoted(out.string()) + " " + extra);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        return r.output;
+    }
+
+    static std::string bytes(const fs::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    fs::path dir;
+};
+
+TEST_F(HeadlessRender, ShowsTheWholeFigureInsideTheFrame) {
+    const std::string printed = render(REFERENCE_PROGRAM, "0.5", dir);
+    const fs::path file = dir / "t_0.500.png";
+    EXPECT_NE(printed.find(file.string()), std::string::npos) << "the program prints the files it wrote:\n"
+                                                              << printed;
+    const fw::image img = fw::read_image(file);
+    ASSERT_EQ(img.width, 256);
+    ASSERT_EQ(img.height, 256);
+    const auto c = test_support::figure_coverage(img);
+    EXPECT_GT(c.pixels, 256 * 256 / 20) << "the figure covers under 5% of the frame";
+    EXPECT_GT(c.min_x, 0) << "the figure touches the left edge";
+    EXPECT_GT(c.min_y, 0) << "the figure touches the top edge";
+    EXPECT_LT(c.max_x, 255) << "the figure touches the right edge";
+    EXPECT_LT(c.max_y, 255) << "the figure touches the bottom edge";
+}
+
+TEST_F(HeadlessRender, SameTimeGivesIdenticalBytes) {
+    render(REFERENCE_PROGRAM, "1.25", dir / "a");
+    render(REFERENCE_PROGRAM, "1.25", dir / "b");
+    const std::string a = bytes(dir / "a" / "t_1.250.png"), b = bytes(dir / "b" / "t_1.250.png");
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << "two renders of the same moment differ";
+}
+
+TEST_F(HeadlessRender, DifferentTimesGiveDifferentImages) {
+    render(REFERENCE_PROGRAM, "0,1.5,3", dir);
+    const std::string t0 = bytes(dir / "t_0.000.png"), t1 = bytes(dir / "t_1.500.png"),
+                      t3 = bytes(dir / "t_3.000.png");
+    EXPECT_NE(t0, t1);
+    EXPECT_NE(t1, t3);
+    EXPECT_NE(t0, t3);
+}
+
+TEST_F(HeadlessRender, StudentSkeletonRunsAndStandsStill) {
+    // The untouched skeleton shows the rest pose whatever the time: its stubs are neutral.
+    render(STUDENT_PROGRAM, "0,2.5", dir);
+    const std::string t0 = bytes(dir / "t_0.000.png"), t2 = bytes(dir / "t_2.500.png");
+    ASSERT_FALSE(t0.empty());
+    EXPECT_EQ(t0, t2);
+    EXPECT_GT(test_support::figure_coverage(fw::read_image(dir / "t_0.000.png")).pixels, 256 * 256 / 20);
+}
+
+TEST_F(HeadlessRender, RendersTheSixStaticPoses) {
+    render(REFERENCE_PROGRAM, "0", dir, "--skeleton");
+    const auto r = run_program(quoted(REFERENCE_PROGRAM) + " --render-poses --size 128x128 --out " +
+                               quoted(dir.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (int k = 0; k < 6; ++k) EXPECT_TRUE(fs::exists(dir / ("pose_" + std::to_string(k) + ".png"))) << k;
+    EXPECT_NE(bytes(dir / "pose_0.png"), bytes(dir / "pose_1.png"));
+}
+
+struct bad_command {
+    std::string arguments, message;
+};
+
+class WrongUse : public testing::TestWithParam<bad_command> {};
+
+TEST_P(WrongUse, PrintsUsageAndExitsWithTwo) {
+    const auto r = run_program(quoted(REFERENCE_PROGRAM) + " " + GetParam().arguments);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("usage: skinning_reference"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Flags, WrongUse,
+                         testing::Values(bad_command{"--bogus", "unknown argument '--bogus'"},
+                                         bad_command{"--render", "--render needs a value"},
+                                         bad_command{"--render 1,x", "'x' is not a number"},
+                                         bad_command{"--render 1 --size 64", "not WIDTHxHEIGHT"},
+                                         bad_command{"--render 1 --size 0x64", "from 16 to 8192"},
+                                         bad_command{"--pose 9", "from 0 to 5"},
+                                         bad_command{"--render 1 --frames 3", "are for the window"}));
+
+TEST(BadFiles, MissingShaderIsNamedAndExitsWithOne) {
+    const auto r =
+        run_program(quoted(REFERENCE_PROGRAM) + " --render 0 --out /dev/null/x --shader no/such.vert");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("no/such.vert"), std::string::npos) << r.output;
+}
+
+TEST(BadFiles, ShaderCompileErrorShowsFileAndLine) {
+    const fs::path file = fs::temp_directory_path() / ("broken-" + std::to_string(::getpid()) + ".vert");
+    std::ofstream(file) << "#version 330 core\nvoid main()\n{\n    gl_Position = oops;\n}\n";
+    const auto r = run_program(quoted(REFERENCE_PROGRAM) + " --render 0 --out " +
+                               quoted((fs::temp_directory_path() / "unused").string()) + " --shader " +
+                               quoted(file.string()));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(file.string() + ":4:"), std::string::npos) << r.output;
+    fs::remove(file);
+}
+
+} // namespace

@@ -64,4 +64,6 @@ bone_pose interpolate(const bone_pose& a, const bone_pose& b, float t) {
 }
 
 // Stage 5. Easing: smoothstep, 3t^2 - 2t^3.
-float ease(float t) { return t * t * (3.f - 2.f * t); }
+float ease(float t) {
+    return t * t * (3.f - 2.f * t);
+}

@@ -9,6 +9,7 @@ packages=(
   libglfw3-dev          # the window
   libgl-dev libosmesa6-dev mesa-common-dev  # OpenGL headers, headless rendering (llvmpipe)
   libopenimageio-dev openimageio-tools  # PNG files and image comparison; oiiotool/idiff for looking
+  nlohmann-json3-dev    # the grader's config and reports
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth            # the window test runs under a virtual X server
 )

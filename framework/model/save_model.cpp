@@ -1,6 +1,7 @@
 #include "model/save_model.hpp"
 
 #include "model/asset_format.hpp"
+#include "model/byte_writer.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -11,27 +12,11 @@
 namespace fw {
 namespace {
 
-// Little-endian bytes, whatever the host: the files must be identical on every machine.
-class byte_writer {
-  public:
-    void u8(std::uint8_t v) { bytes_.push_back(static_cast<char>(v)); }
-    void u32(std::uint32_t v) {
-        for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
-    }
-    void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
-    void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
-    void vec3(const glm::vec3& v) { f32(v.x), f32(v.y), f32(v.z); }
-    void quat_wxyz(const glm::quat& q) { f32(q.w), f32(q.x), f32(q.y), f32(q.z); }
-
-    void save(const std::filesystem::path& path) const {
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        out.write(bytes_.data(), static_cast<std::streamsize>(bytes_.size()));
-        if (!out) throw std::runtime_error(path.string() + ": cannot write the file");
-    }
-
-  private:
-    std::string bytes_;
-};
+void save(const std::filesystem::path& path, const byte_writer& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data().data(), static_cast<std::streamsize>(bytes.data().size()));
+    if (!out) throw std::runtime_error(path.string() + ": cannot write the file");
+}
 
 } // namespace
 
@@ -48,7 +33,7 @@ void save_model(const std::filesystem::path& folder, const model& m) {
         mesh_bytes.u8(v.bone_weight[0]), mesh_bytes.u8(v.bone_weight[1]);
     }
     for (std::uint32_t index : m.skin.indices) mesh_bytes.u32(index);
-    mesh_bytes.save(folder / asset_format::mesh_file);
+    save(folder / asset_format::mesh_file, mesh_bytes);
 
     byte_writer skeleton_bytes;
     skeleton_bytes.u32(static_cast<std::uint32_t>(m.bones.size()));
@@ -57,7 +42,7 @@ void save_model(const std::filesystem::path& folder, const model& m) {
         skeleton_bytes.vec3(b.offset);
         skeleton_bytes.quat_wxyz(b.rotation);
     }
-    skeleton_bytes.save(folder / asset_format::skeleton_file);
+    save(folder / asset_format::skeleton_file, skeleton_bytes);
 
     for (std::size_t i = 0; i < m.poses.size(); ++i) {
         byte_writer pose_bytes;
@@ -66,7 +51,7 @@ void save_model(const std::filesystem::path& folder, const model& m) {
             pose_bytes.f32(p.scale);
             pose_bytes.vec3(p.translation);
         }
-        pose_bytes.save(folder / asset_format::pose_file(static_cast<int>(i)));
+        save(folder / asset_format::pose_file(static_cast<int>(i)), pose_bytes);
     }
 }
 

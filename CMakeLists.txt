@@ -35,6 +35,7 @@ add_subdirectory(framework)
 add_subdirectory(student)
 add_subdirectory(reference)
 add_subdirectory(tools)
+add_subdirectory(grader)
 
 if(SKINNING_BUILD_TESTS)
   enable_testing()

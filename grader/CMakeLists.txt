@@ -1,0 +1,78 @@
+# The grader. Student code never runs in the grader's own process:
+#   student_runner  the child process that runs one task on a submission's stage functions; it
+#                   finds them in libstages.so, which the grader compiles from the student's
+#                   stages.cpp and puts first on LD_LIBRARY_PATH (no relinking of the project)
+#   grade           the grader: builds the submission, runs the runner on it and on the
+#                   reference, compares, diagnoses and reports
+
+# The stage functions the runner is linked against; any libstages.so can stand in at run time.
+add_library(reference_stages_shared SHARED ${PROJECT_SOURCE_DIR}/reference/stages.cpp)
+set_target_properties(reference_stages_shared PROPERTIES OUTPUT_NAME stages
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reference)
+target_include_directories(reference_stages_shared PRIVATE ${PROJECT_SOURCE_DIR}/framework)
+target_link_libraries(reference_stages_shared PRIVATE glm::glm)
+
+add_executable(student_runner
+  runner/runner_main.cpp
+  runner/tasks.cpp
+  runner/bone_uniforms.cpp
+  runner/wire.cpp
+)
+target_include_directories(student_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Exported: a student's libstages.so calls into the framework (the bone_pose maths, the GL function
+# pointers) and finds those symbols in the runner, which uses both itself.
+target_link_libraries(student_runner PRIVATE reference_stages_shared skinning_gl)
+set_target_properties(student_runner PROPERTIES ENABLE_EXPORTS ON SKIP_BUILD_RPATH ON)
+
+# How the grader compiles a submission's stages.cpp: the same compiler and flags as this build.
+get_target_property(framework_includes skinning_core INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(glm_includes glm::glm INTERFACE_INCLUDE_DIRECTORIES)
+list(REMOVE_ITEM glm_includes /usr/include) # a system directory: -I would break #include_next
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+separate_arguments(recipe_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
+if(SKINNING_SANITIZE)
+  list(APPEND recipe_flags -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+endif()
+set(recipe_lines "compiler=${CMAKE_CXX_COMPILER}")
+foreach(flag -std=c++20 -Wall -Wextra -fPIC -shared ${recipe_flags})
+  string(APPEND recipe_lines "\nflag=${flag}")
+endforeach()
+foreach(dir ${framework_includes} ${glm_includes})
+  string(APPEND recipe_lines "\ninclude=${dir}")
+endforeach()
+string(APPEND recipe_lines "\nsanitized=$<BOOL:${SKINNING_SANITIZE}>")
+string(APPEND recipe_lines "\nrunner=$<TARGET_FILE:student_runner>")
+string(APPEND recipe_lines "\nreference_library_dir=$<TARGET_FILE_DIR:reference_stages_shared>")
+string(APPEND recipe_lines "\nsource_dir=${PROJECT_SOURCE_DIR}\n")
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/grader_recipe.txt CONTENT "${recipe_lines}")
+
+add_subdirectory(report)
+
+add_library(grader_core STATIC
+  core/config.cpp
+  core/grade.cpp
+  core/task_runner.cpp
+  checks/compare.cpp
+  checks/context.cpp
+  checks/images.cpp
+  checks/stage1_static_pose.cpp
+  checks/stage2_bone_uniforms.cpp
+  checks/stage3_skinning.cpp
+  checks/stage4_interpolation.cpp
+  checks/stage5_easing.cpp
+  runner/wire.cpp
+  sandbox/child_process.cpp
+  submission/build_stages.cpp
+  submission/submission.cpp
+)
+target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(nlohmann_json 3 REQUIRED)
+# skinning_gl for reading shaders and writing images; the stage functions are never linked here.
+target_link_libraries(grader_core PUBLIC grader_report skinning_gl nlohmann_json::nlohmann_json)
+
+add_executable(grade main.cpp)
+target_link_libraries(grade PRIVATE grader_core)
+target_compile_definitions(grade PRIVATE GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt"
+  GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
+# The grader runs these: build them with it.
+add_dependencies(grade student_runner reference_stages_shared)

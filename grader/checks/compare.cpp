@@ -1,0 +1,50 @@
+#include "checks/compare.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace grader {
+
+float matrix_difference(const bone_pose& a, const bone_pose& b) {
+    const glm::mat4 ma = to_matrix(a), mb = to_matrix(b);
+    float largest = 0.f;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            const float d = std::abs(ma[c][r] - mb[c][r]);
+            if (!(d <= largest)) largest = d; // NaN counts as the largest difference of all
+        }
+    return largest;
+}
+
+float largest_difference(const std::vector<bone_pose>& a, const std::vector<bone_pose>& b) {
+    if (a.size() != b.size()) return std::numeric_limits<float>::infinity();
+    float largest = 0.f;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const float d = matrix_difference(a[i], b[i]);
+        if (!(d <= largest)) largest = d;
+    }
+    return largest;
+}
+
+int first_difference(const std::vector<bone_pose>& a, const std::vector<bone_pose>& b, float tolerance) {
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        if (!(matrix_difference(a[i], b[i]) <= tolerance)) return static_cast<int>(i);
+    return a.size() == b.size() ? -1 : static_cast<int>(std::min(a.size(), b.size()));
+}
+
+std::string number(float v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", static_cast<double>(v));
+    return text;
+}
+
+std::string describe(const glm::vec3& v) { return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")"; }
+
+std::string describe(const bone_pose& p) {
+    return "rotation (w, x, y, z) = (" + number(p.rotation.w) + ", " + number(p.rotation.x) + ", " +
+           number(p.rotation.y) + ", " + number(p.rotation.z) + "), scale " + number(p.scale) + ", translation " +
+           describe(p.translation);
+}
+
+} // namespace grader

@@ -1,0 +1,73 @@
+#include "checks/context.hpp"
+
+#include <cmath>
+
+namespace grader {
+namespace {
+
+// A small generator of our own: std::uniform_*_distribution differ between standard libraries,
+// and the grader must ask the same questions everywhere.
+struct lcg {
+    std::uint32_t state;
+    float uniform() { // [0, 1)
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
+    }
+    float between(float lo, float hi) { return lo + (hi - lo) * uniform(); }
+};
+
+bone_pose random_bone_pose(lcg& random) {
+    const glm::vec3 axis = glm::normalize(glm::vec3(random.between(-1, 1), random.between(-1, 1), random.between(0.1f, 1)));
+    bone_pose p;
+    p.rotation = glm::angleAxis(random.between(-1.2f, 1.2f), axis);
+    p.scale = random.uniform() < 0.3f ? random.between(0.8f, 1.25f) : 1.f;
+    p.translation = {random.between(-0.1f, 0.1f), random.between(-0.1f, 0.1f), random.between(-0.1f, 0.1f)};
+    return p;
+}
+
+} // namespace
+
+std::vector<pose> test_poses(const grading_context& context) {
+    std::vector<pose> poses = context.human.poses;
+    lcg random{context.config.seed};
+    for (int k = 0; k < context.config.random_poses; ++k) {
+        pose p(context.human.bones.size());
+        for (bone_pose& b : p) b = random_bone_pose(random);
+        poses.push_back(p);
+    }
+    return poses;
+}
+
+check_result start_check(const grading_context& context, const char* id, const char* title) {
+    check_result r;
+    r.id = id;
+    r.title = title;
+    const auto points = context.config.points.find(id);
+    r.max_points = points == context.config.points.end() ? 0.0 : points->second;
+    return r;
+}
+
+check_result& errored(check_result& result, const task_reply& reply) {
+    result.outcome = verdict::error;
+    result.points = 0;
+    result.diagnosis = reply.problem;
+    // The first lines of what the code printed, if anything: often the best clue to a crash.
+    if (!reply.output.empty()) result.details.push_back("it printed: " + reply.output.substr(0, 300));
+    return result;
+}
+
+check_result& passed(check_result& result) {
+    result.outcome = verdict::pass;
+    result.points = result.max_points;
+    return result;
+}
+
+check_result& failed(check_result& result, verdict outcome, std::string diagnosis, std::vector<std::string> details) {
+    result.outcome = outcome;
+    result.points = 0;
+    result.diagnosis = std::move(diagnosis);
+    result.details = std::move(details);
+    return result;
+}
+
+} // namespace grader

@@ -1,0 +1,110 @@
+#include "core/config.hpp"
+
+#include "submission/submission.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+
+namespace grader {
+namespace {
+
+using json = nlohmann::json;
+
+// Reads the JSON fields a section knows, and says which key was wrong, and where.
+class section {
+public:
+    section(const json& object, std::string where) : object_(object), where_(std::move(where)) {
+        if (!object_.is_object()) throw grader_error(where_ + ": expected an object");
+    }
+
+    template <class T> void read(const char* key, T& value) {
+        known_.push_back(key);
+        if (!object_.contains(key)) return;
+        try {
+            value = object_.at(key).get<T>();
+        } catch (const json::exception&) {
+            throw grader_error(where_ + "." + key + ": wrong type (" + object_.at(key).dump() + ")");
+        }
+    }
+
+    section sub(const char* key) {
+        known_.push_back(key);
+        return section(object_.contains(key) ? object_.at(key) : json::object(), where_ + "." + key);
+    }
+
+    bool has(const char* key) const { return object_.contains(key); }
+
+    // Any key not read is a typo or a setting this version does not have.
+    void finish() const {
+        for (const auto& [key, value] : object_.items())
+            if (std::find(known_.begin(), known_.end(), key) == known_.end())
+                throw grader_error(where_ + ": unknown key '" + key + "'");
+    }
+
+private:
+    json object_; // a copy: small, and a missing section is a temporary
+    std::string where_;
+    std::vector<std::string> known_;
+};
+
+void read_limits(section s, process_limits& l) {
+    double memory_mib = static_cast<double>(l.memory_bytes >> 20), file_mib = static_cast<double>(l.file_bytes >> 20),
+           output_kib = static_cast<double>(l.output_bytes >> 10);
+    s.read("wall_seconds", l.wall_seconds);
+    s.read("cpu_seconds", l.cpu_seconds);
+    s.read("memory_mib", memory_mib);
+    s.read("processes", l.processes);
+    s.read("file_mib", file_mib);
+    s.read("output_kib", output_kib);
+    s.finish();
+    l.memory_bytes = static_cast<std::size_t>(memory_mib) << 20;
+    l.file_bytes = static_cast<std::size_t>(file_mib) << 20;
+    l.output_bytes = static_cast<std::size_t>(output_kib) << 10;
+}
+
+} // namespace
+
+grader_config load_config(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) throw grader_error(file.string() + ": cannot open the config");
+    json document;
+    try {
+        document = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+    } catch (const json::parse_error& e) {
+        throw grader_error(file.string() + ": not valid JSON: " + e.what());
+    }
+    grader_config c;
+    section root(document, file.string());
+    section points = root.sub("points");
+    for (auto& [id, value] : c.points) points.read(id.c_str(), value);
+    points.finish();
+    root.read("times", c.times);
+    root.read("image_times", c.image_times);
+    root.read("random_poses", c.random_poses);
+    root.read("seed", c.seed);
+    root.read("image_width", c.image_width);
+    root.read("image_height", c.image_height);
+    section t = root.sub("tolerances");
+    t.read("bone_matrix", c.tolerance.bone_matrix);
+    t.read("uniform_value", c.tolerance.uniform_value);
+    t.read("vertex_position", c.tolerance.vertex_position);
+    t.read("vertex_normal", c.tolerance.vertex_normal);
+    t.read("parameter", c.tolerance.parameter);
+    t.read("interpolated", c.tolerance.interpolated);
+    t.read("easing", c.tolerance.easing);
+    t.read("image_channel", c.tolerance.image_channel);
+    t.read("image_neighbourhood", c.tolerance.image_neighbourhood);
+    t.read("image_failing_fraction", c.tolerance.image_failing_fraction);
+    t.finish();
+    read_limits(root.sub("stage_limits"), c.stage_limits);
+    read_limits(root.sub("compile_limits"), c.compile_limits);
+    root.finish();
+    if (c.image_width < 16 || c.image_height < 16 || c.image_width > 4096 || c.image_height > 4096)
+        throw grader_error(file.string() + ": image_width and image_height must be within 16..4096");
+    if (c.random_poses < 0 || c.random_poses > 1000) throw grader_error(file.string() + ": random_poses within 0..1000");
+    return c;
+}
+
+} // namespace grader

@@ -1,0 +1,47 @@
+#pragma once
+// What the grader checks and how strictly: points per stage, the set times, tolerances, the image
+// size and the limits of the child processes. Defaults here; a JSON file may override any of them
+// (grader/config/default.json lists them all, with their meaning in grader/README.md).
+
+#include "sandbox/child_process.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct tolerances {
+    float bone_matrix = 1e-4f;     // stage 1: largest difference of one entry of the 4x4 bone matrices
+    float uniform_value = 1e-6f;   // stage 2: a uniform read back against the value sent
+    float vertex_position = 1e-4f; // stage 3: distance between a skinned position and the reference's
+    float vertex_normal = 1e-3f;   // stage 3: distance between unit normals
+    float parameter = 1e-4f;       // stage 4: the interpolation parameter t
+    float interpolated = 1e-4f;    // stage 4: entries of the interpolated bone matrix
+    float easing = 1e-4f;          // stage 5: ease(t) against the reference's
+    float image_channel = 0.1f;    // images: a channel may differ by this (of 1) from its neighbourhood
+    int image_neighbourhood = 1;   // images: a pixel may match any reference pixel this far away
+    float image_failing_fraction = 0.002f; // images: the fraction of pixels allowed to fail
+};
+
+struct grader_config {
+    std::map<std::string, double> points{{"stage1", 20}, {"stage2", 15}, {"stage3", 25},
+                                         {"stage4", 20}, {"stage5", 10}, {"images", 10}};
+    // Set times for stage 4 and for images: fractions, exact integers, the wrap from the last pose
+    // to the first, and a time many loops later.
+    std::vector<float> times{0.f, 0.35f, 1.f, 2.5f, 3.75f, 5.f, 5.6f, 6.f, 13.25f, 1000.4f};
+    std::vector<float> image_times{0.3f, 1.65f, 3.5f, 5.5f};
+    int random_poses = 6;       // stage 1 and 3: random poses besides the six of the model
+    std::uint32_t seed = 2021;  // for the random poses: the same every run
+    int image_width = 192, image_height = 192;
+    tolerances tolerance;
+    process_limits stage_limits;   // each stage's child process
+    process_limits compile_limits{60.0, 60, 2048u << 20, 256, 256u << 20, 256u << 10, 0};
+};
+
+// Reads a JSON config over the defaults; throws grader_error naming the file and the key for an
+// unknown key or a value of the wrong type, so that a typo never passes silently.
+grader_config load_config(const std::filesystem::path& file);
+
+} // namespace grader

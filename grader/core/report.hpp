@@ -1,0 +1,38 @@
+#pragma once
+// What grading produces: one result per check, in the order the slides teach the stages.
+// The report writers (console, JSON, JUnit, Markdown) only read these.
+
+#include <string>
+#include <vector>
+
+namespace grader {
+
+enum class verdict {
+    pass,            // matches the reference within the stated tolerance
+    fail,            // runs, but gives wrong results
+    not_implemented, // still returns the skeleton's neutral value
+    error,           // did not run to the end: compile error, crash, timeout, limit
+};
+
+const char* to_string(verdict v);
+
+struct check_result {
+    std::string id;        // "stage1", ..., "stage5", "images": stable, for machines
+    std::string title;     // "Stage 1. Static pose": the slides' words, for people
+    double points = 0.0;   // earned
+    double max_points = 0.0;
+    verdict outcome = verdict::error;
+    std::string diagnosis; // one line in the student's terms
+    std::vector<std::string> details; // where it first goes wrong: expected and got
+};
+
+struct grade_report {
+    std::string submission;             // the folder graded, as given
+    std::vector<check_result> checks;
+    std::vector<std::string> ignored_files; // files in the submission folder that were not used
+    double points() const;
+    double max_points() const;
+    bool all_passed() const;
+};
+
+} // namespace grader

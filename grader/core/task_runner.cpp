@@ -1,0 +1,121 @@
+#include "core/task_runner.hpp"
+
+#include "runner/wire.hpp"
+
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace grader {
+
+task_runner::task_runner(const build_recipe& recipe, std::filesystem::path library_dir,
+                         std::filesystem::path vertex_shader, std::filesystem::path model_dir,
+                         std::filesystem::path work_dir, process_limits limits)
+    : recipe_(recipe), library_dir_(std::move(library_dir)), vertex_shader_(std::move(vertex_shader)),
+      model_dir_(std::move(model_dir)), work_dir_(std::move(work_dir)), limits_(limits) {
+    std::filesystem::create_directories(work_dir_);
+}
+
+std::string describe_signal(int signal) {
+    switch (signal) {
+    case SIGSEGV: return "crashed with a segmentation fault (SIGSEGV): a bad pointer or index, or a stack overflow";
+    case SIGABRT: return "aborted (SIGABRT): abort(), std::terminate, a failed assert or an uncaught exception";
+    case SIGFPE: return "crashed with an arithmetic error (SIGFPE), such as an integer division by zero";
+    case SIGBUS: return "crashed with a bus error (SIGBUS)";
+    case SIGILL: return "crashed on an illegal instruction (SIGILL)";
+    case SIGXCPU: return "killed: CPU time limit";
+    case SIGXFSZ: return "killed: file size limit";
+    case SIGKILL: return "killed (SIGKILL)";
+    default: return std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
+    }
+}
+
+namespace {
+
+// Where the child's dynamic linker finds libstages.so first.
+std::string library_path(const std::filesystem::path& dir) {
+    const char* existing = std::getenv("LD_LIBRARY_PATH");
+    return dir.string() + (existing && *existing ? ":" + std::string(existing) : "");
+}
+
+// The child inherits the grader's environment, with the library path put in front.
+struct scoped_library_path {
+    std::string saved;
+    bool had = false;
+    explicit scoped_library_path(const std::string& value) {
+        if (const char* old = std::getenv("LD_LIBRARY_PATH")) had = true, saved = old;
+        setenv("LD_LIBRARY_PATH", value.c_str(), 1);
+    }
+    ~scoped_library_path() {
+        if (had) setenv("LD_LIBRARY_PATH", saved.c_str(), 1);
+        else unsetenv("LD_LIBRARY_PATH");
+    }
+};
+
+std::string seconds_text(double s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", s);
+    return text;
+}
+
+} // namespace
+
+task_reply task_runner::run(task t, const std::string& request) const {
+    const std::vector<std::string> argv{recipe_.runner.string(), std::to_string(static_cast<unsigned>(t)),
+                                        model_dir_.string(), vertex_shader_.string(), recipe_.source_dir.string()};
+    child_outcome outcome;
+    {
+        const scoped_library_path path(library_path(library_dir_));
+        // Missing functions show at start-up, not halfway through a stage.
+        setenv("LD_BIND_NOW", "1", 1);
+        outcome = run_child(argv, request, work_dir_, limits_);
+        unsetenv("LD_BIND_NOW");
+    }
+    task_reply reply;
+    reply.output = outcome.output;
+    if (!outcome.started) {
+        reply.problem = "could not start: " + outcome.output;
+        return reply;
+    }
+    if (outcome.timed_out) {
+        reply.problem = "timed out after " + seconds_text(limits_.wall_seconds) + " s (an endless loop?)";
+        return reply;
+    }
+    if (outcome.reply_too_long) {
+        reply.problem = "sent a reply longer than the grader accepts";
+        return reply;
+    }
+    if (outcome.signal != 0) {
+        const bool memory = outcome.output.find("std::bad_alloc") != std::string::npos;
+        reply.problem = memory ? "ran out of memory (limit " + std::to_string(limits_.memory_bytes >> 20) + " MiB)"
+                               : describe_signal(outcome.signal);
+        return reply;
+    }
+    const std::string undefined = "undefined symbol: ";
+    if (const auto at = outcome.output.find(undefined); at != std::string::npos) {
+        const auto end = outcome.output.find_first_of("\n(", at);
+        reply.problem = "a function is missing: " + outcome.output.substr(at + undefined.size(), end - at - undefined.size());
+        return reply;
+    }
+    try {
+        wire_reader in(outcome.reply);
+        if (outcome.reply.empty() || in.u32() != reply_magic) {
+            reply.problem = "ended (exit code " + std::to_string(outcome.exit_code) +
+                            ") before the stage finished: exit() or _exit() called?";
+            return reply;
+        }
+        reply.status = static_cast<reply_status>(in.u32());
+        reply.payload = in.bytes(outcome.reply.size() - 8);
+    } catch (const wire_error&) {
+        reply.problem = "sent a reply cut short";
+        return reply;
+    }
+    reply.ok = reply.status == reply_status::ok;
+    if (!reply.ok) reply.problem = reply.payload, reply.payload.clear();
+    return reply;
+}
+
+} // namespace grader

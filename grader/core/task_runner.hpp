@@ -1,0 +1,41 @@
+#pragma once
+// Runs one task of the child process (runner/protocol.hpp) on one implementation of the stages, a
+// student's or the reference's, and turns whatever happened into a reply or a message that says
+// what went wrong in words a student understands.
+
+#include "runner/protocol.hpp"
+#include "sandbox/child_process.hpp"
+#include "submission/build_stages.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace grader {
+
+struct task_reply {
+    bool ok = false;
+    reply_status status = reply_status::runner_error;
+    std::string payload; // when ok
+    std::string problem; // when not ok: "crashed with a segmentation fault (SIGSEGV)", ...
+    std::string output;  // what the child printed (capped), for the report's details
+};
+
+class task_runner {
+public:
+    // `library_dir` holds the libstages.so to run; `vertex_shader` is the skinning shader to use.
+    task_runner(const build_recipe& recipe, std::filesystem::path library_dir, std::filesystem::path vertex_shader,
+                std::filesystem::path model_dir, std::filesystem::path work_dir, process_limits limits);
+
+    task_reply run(task t, const std::string& request) const;
+
+private:
+    const build_recipe& recipe_;
+    std::filesystem::path library_dir_, vertex_shader_, model_dir_, work_dir_;
+    process_limits limits_;
+};
+
+// "SIGSEGV: segmentation fault" and the like, for the signals student code dies of.
+std::string describe_signal(int signal);
+
+} // namespace grader

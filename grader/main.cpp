@@ -1,0 +1,102 @@
+// grade: grades a submission of the skeletal-animation practice against the reference.
+// See grader/README.md for the flags, the config, the reports and the exit codes.
+
+#include "core/grade.hpp"
+#include "report/console.hpp"
+#include "report/json_report.hpp"
+#include "report/junit_report.hpp"
+#include "report/markdown_report.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Exit codes, documented in grader/README.md.
+constexpr int all_passed = 0, some_failed = 1, bad_usage = 2, cannot_run = 3;
+
+const char* usage = R"(usage: grade [FOLDER] [options]
+
+Grades the two files a student edits: FOLDER/stages.cpp and FOLDER/skinning.vert.
+Without FOLDER: the working tree (student/stages.cpp and shaders/skinning.vert).
+
+  --config FILE   settings over the defaults (grader/config/default.json lists them)
+  --out DIR       where the reports and images go (default: grade-report)
+  --no-colour     plain console output even on a terminal
+  --help          this text
+
+Exit code: 0 all checks passed, 1 some check did not pass, 2 wrong usage, 3 the grader could not run.
+)";
+
+struct arguments {
+    fs::path folder, config, out = "grade-report";
+    bool colour = isatty(STDOUT_FILENO) != 0;
+    bool help = false;
+};
+
+arguments parse(int argc, char** argv) {
+    arguments a;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--help" || arg == "-h") a.help = true;
+        else if (arg == "--config") a.config = value();
+        else if (arg == "--out") a.out = value();
+        else if (arg == "--no-colour" || arg == "--no-color") a.colour = false;
+        else if (!arg.empty() && arg[0] == '-') throw std::invalid_argument("unknown option '" + arg + "'");
+        else if (a.folder.empty()) a.folder = arg;
+        else throw std::invalid_argument("more than one folder given: '" + a.folder.string() + "' and '" + arg + "'");
+    }
+    return a;
+}
+
+void write_file(const fs::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw grader::grader_error(file.string() + ": cannot write the report");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    arguments args;
+    try {
+        args = parse(argc, argv);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "grade: " << e.what() << "\n\n" << usage;
+        return bad_usage;
+    }
+    if (args.help) {
+        std::cout << usage;
+        return all_passed;
+    }
+    try {
+        grader::grade_request request;
+        request.recipe = grader::load_recipe(GRADER_RECIPE);
+        const fs::path source = request.recipe.source_dir;
+        request.work = args.folder.empty() ? grader::working_tree_submission(source) : grader::find_submission(args.folder);
+        if (!args.config.empty()) request.config = grader::load_config(args.config);
+        request.model_dir = source / "assets/human";
+        request.out_dir = args.out;
+        request.cache_dir = GRADER_CACHE_DIR;
+        fs::create_directories(request.out_dir);
+
+        const grader::grade_report report = grader::grade(request);
+        grader::write_console(std::cout, report, args.colour);
+        write_file(args.out / "report.json", grader::to_json(report));
+        write_file(args.out / "report.xml", grader::to_junit_xml(report));
+        write_file(args.out / "report.md", grader::to_markdown(report));
+        std::cout << "Reports: " << (args.out / "report.json").string() << ", report.xml (JUnit), report.md; images in "
+                  << (args.out / "images").string() << "\n";
+        return report.all_passed() ? all_passed : some_failed;
+    } catch (const std::exception& e) {
+        std::cerr << "grade: " << e.what() << '\n';
+        return cannot_run;
+    }
+}

@@ -1,0 +1,195 @@
+#include "runner/tasks.hpp"
+
+#include "app/animation.hpp"
+#include "app/scene_renderer.hpp"
+#include "gl/headless_context.hpp"
+#include "gl/render_target.hpp"
+#include "gl/shader.hpp"
+#include "gl/vertex_capture.hpp"
+#include "model/load_model.hpp"
+#include "runner/bone_uniforms.hpp"
+#include "runner/wire.hpp"
+#include "stages.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <memory>
+
+namespace grader {
+namespace {
+
+constexpr std::uint32_t max_items = 100000; // no request of the grader's is larger
+
+model load(const task_context& context) {
+    try {
+        return fw::load_model(context.model_dir);
+    } catch (const std::exception& e) {
+        throw runner_failure(e.what());
+    }
+}
+
+std::unique_ptr<fw::headless_context> make_context() {
+    try {
+        return std::make_unique<fw::headless_context>();
+    } catch (const std::exception& e) {
+        throw runner_failure(e.what());
+    }
+}
+
+std::uint32_t count(wire_reader& in) {
+    const std::uint32_t n = in.u32();
+    if (n > max_items) throw runner_failure("request of " + std::to_string(n) + " items");
+    return n;
+}
+
+// Stage 1: the student's composition of each pose sent.
+std::string compose(const task_context& context, wire_reader& in) {
+    const model m = load(context);
+    fw::byte_writer out;
+    const std::uint32_t n = count(in);
+    out.u32(n);
+    for (std::uint32_t k = 0; k < n; ++k) put_bone_poses(out, compose_pose(m.bones, in.poses(max_bones)));
+    return out.data();
+}
+
+// Stage 2: the student looks up the locations in the grader's probe program and uploads known
+// transforms; the grader reads the uniforms back through its own locations.
+std::string uniforms(const task_context& context, wire_reader& in) {
+    const auto gl = make_context();
+    const std::vector<bone_pose> poses = in.poses(max_bones);
+    const std::filesystem::path probe = context.source_dir / "grader/shaders/uniform_probe.vert";
+    GLuint program = 0;
+    try {
+        const GLuint vs = fw::compile_shader(GL_VERTEX_SHADER, fw::read_text_file(probe), probe.string());
+        program = fw::link_program({vs}, probe.string(), fw::capture_varyings);
+    } catch (const std::exception& e) {
+        throw runner_failure(e.what());
+    }
+    glUseProgram(program);
+    const bone_uniform_locations truth = grader_bone_uniforms(program);
+    fill_bone_uniforms(truth, sentinel_pose(), max_bones); // what is not uploaded stays recognisable
+
+    const bone_uniform_locations student = find_bone_uniforms(program);
+    upload_bone_uniforms(student, poses);
+
+    fw::byte_writer out;
+    for (const auto* table : {&student.rotation, &student.translation, &student.scale})
+        for (GLint location : *table) out.i32(location);
+    for (const auto* table : {&truth.rotation, &truth.translation, &truth.scale})
+        for (GLint location : *table) out.i32(location);
+    for (int i = 0; i < max_bones; ++i) put_bone_pose(out, read_bone_uniform(program, truth, i));
+    return out.data();
+}
+
+// Stage 3: the student's vertex shader on every vertex of the model, for each set of transforms
+// sent, with the grader's own uniform upload.
+std::string skinning(const task_context& context, wire_reader& in) {
+    const model m = load(context);
+    const auto gl = make_context();
+    glm::mat4 model_matrix;
+    for (int i = 0; i < 16; ++i) glm::value_ptr(model_matrix)[i] = in.f32();
+
+    GLuint program = 0;
+    try {
+        const std::string source = fw::read_text_file(context.vertex_shader);
+        const std::string name = context.vertex_shader.filename().string();
+        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name)}, name, fw::capture_varyings);
+    } catch (const std::exception& e) {
+        throw shader_failure(e.what());
+    }
+    const fw::gpu_mesh mesh(m.skin);
+    glUseProgram(program);
+    const glm::mat4 identity(1.f);
+    glUniformMatrix4fv(glGetUniformLocation(program, "model"), 1, GL_FALSE, glm::value_ptr(model_matrix));
+    glUniformMatrix4fv(glGetUniformLocation(program, "view"), 1, GL_FALSE, glm::value_ptr(identity));
+    glUniformMatrix4fv(glGetUniformLocation(program, "projection"), 1, GL_FALSE, glm::value_ptr(identity));
+    const bone_uniform_locations locations = grader_bone_uniforms(program);
+
+    fw::byte_writer out;
+    const std::uint32_t sets = count(in);
+    out.u32(sets);
+    out.u32(static_cast<std::uint32_t>(m.skin.vertices.size()));
+    for (std::uint32_t k = 0; k < sets; ++k) {
+        const std::vector<bone_pose> poses = in.poses(max_bones);
+        fill_bone_uniforms(locations, poses);
+        for (const fw::captured_vertex& v : fw::capture_vertices(mesh)) out.vec3(v.position), out.vec3(v.normal);
+    }
+    return out.data();
+}
+
+// Stage 4: choose_poses at each time sent.
+std::string choose(wire_reader& in) {
+    const int pose_count = in.i32();
+    const std::uint32_t n = count(in);
+    fw::byte_writer out;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const pose_blend b = choose_poses(in.f32(), pose_count);
+        out.i32(b.current), out.i32(b.next), out.f32(b.t);
+    }
+    return out.data();
+}
+
+// Stage 4: interpolate on each (a, b, t) sent.
+std::string interpolate_pairs(wire_reader& in) {
+    const std::uint32_t n = count(in);
+    fw::byte_writer out;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const bone_pose a = in.pose(), b = in.pose();
+        put_bone_pose(out, interpolate(a, b, in.f32()));
+    }
+    return out.data();
+}
+
+// Stage 5: ease at each parameter sent.
+std::string ease_samples(wire_reader& in) {
+    const std::uint32_t n = count(in);
+    fw::byte_writer out;
+    for (std::uint32_t k = 0; k < n; ++k) out.f32(ease(in.f32()));
+    return out.data();
+}
+
+// End to end: the student's stages 1, 2, 4, 5 and shader together, as the student's program draws.
+std::string frames(const task_context& context, wire_reader& in) {
+    const model m = load(context);
+    const auto gl = make_context();
+    const int width = in.i32(), height = in.i32();
+    if (width < 16 || height < 16 || width > 4096 || height > 4096) throw runner_failure("bad image size");
+    std::unique_ptr<fw::scene_renderer> renderer;
+    try {
+        renderer = std::make_unique<fw::scene_renderer>(m, context.vertex_shader, context.source_dir / "shaders");
+    } catch (const fw::shader_error& e) {
+        throw shader_failure(e.what());
+    }
+    fw::render_target target(width, height);
+    const fw::orbit_camera camera;
+    const std::uint32_t n = count(in);
+    fw::byte_writer out;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        target.bind();
+        renderer->draw(fw::animate(m, in.f32()), camera, width, height, {});
+        const fw::image img = target.read();
+        out.bytes(std::string(img.rgba.begin(), img.rgba.end()));
+    }
+    return out.data();
+}
+
+} // namespace
+
+std::string run_task(task t, const task_context& context, const std::string& request) {
+    wire_reader in(request);
+    std::string reply;
+    switch (t) {
+    case task::compose: reply = compose(context, in); break;
+    case task::uniforms: reply = uniforms(context, in); break;
+    case task::skinning: reply = skinning(context, in); break;
+    case task::choose: reply = choose(in); break;
+    case task::interpolate: reply = interpolate_pairs(in); break;
+    case task::ease: reply = ease_samples(in); break;
+    case task::frames: reply = frames(context, in); break;
+    default: throw runner_failure("unknown task " + std::to_string(static_cast<unsigned>(t)));
+    }
+    in.expect_end();
+    return reply;
+}
+
+} // namespace grader

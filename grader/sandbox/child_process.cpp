@@ -1,0 +1,130 @@
+#include "sandbox/child_process.hpp"
+
+#include "runner/protocol.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace grader {
+namespace {
+
+void set_limit(int resource, rlim_t value) {
+    const rlimit limit{value, value};
+    setrlimit(resource, &limit);
+}
+
+// In the child, between fork and exec: only async-signal-safe calls from here on.
+[[noreturn]] void exec_child(const std::vector<std::string>& argv, const std::filesystem::path& work_dir,
+                             const process_limits& limits, int in_fd, int out_fd, int reply_fd) {
+    setpgid(0, 0); // its own process group, so that a timeout kills whatever it forked too
+    dup2(in_fd, STDIN_FILENO);
+    dup2(out_fd, STDOUT_FILENO);
+    dup2(out_fd, STDERR_FILENO);
+    dup2(reply_fd, grader::reply_fd);
+    for (int fd = grader::reply_fd + 1; fd < 1024; ++fd) close(fd);
+    if (chdir(work_dir.c_str()) != 0) _exit(126);
+    set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds));
+    if (limits.memory_bytes > 0) set_limit(RLIMIT_AS, limits.memory_bytes);
+    set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
+    set_limit(RLIMIT_FSIZE, limits.file_bytes);
+    set_limit(RLIMIT_CORE, 0);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+}
+
+} // namespace
+
+child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
+                        const std::filesystem::path& work_dir, const process_limits& limits) {
+    child_outcome outcome;
+    int in_pipe[2], out_pipe[2], reply_pipe[2];
+    if (pipe2(in_pipe, O_CLOEXEC) != 0 || pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(reply_pipe, O_CLOEXEC) != 0) {
+        outcome.output = std::string("cannot create pipes: ") + std::strerror(errno);
+        return outcome;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = fork();
+    if (pid < 0) {
+        outcome.output = std::string("cannot start a process: ") + std::strerror(errno);
+        return outcome;
+    }
+    if (pid == 0) exec_child(argv, work_dir, limits, in_pipe[0], out_pipe[1], reply_pipe[1]);
+    setpgid(pid, pid); // also here: whichever of the two runs first, the group exists before a kill
+    outcome.started = true;
+    close(in_pipe[0]), close(out_pipe[1]), close(reply_pipe[1]);
+
+    // Feed the input and drain both outputs together, so that no pipe fills up and blocks.
+    std::size_t fed = 0;
+    int in_fd = in_pipe[1];
+    fcntl(in_fd, F_SETFL, O_NONBLOCK);
+    if (input.empty()) close(in_fd), in_fd = -1;
+    int out_fd = out_pipe[0], rep_fd = reply_pipe[0];
+    const auto deadline = start + std::chrono::duration<double>(limits.wall_seconds);
+    char buffer[65536];
+    while (out_fd >= 0 || rep_fd >= 0) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) {
+            outcome.timed_out = true;
+            kill(-pid, SIGKILL);
+            break;
+        }
+        pollfd fds[3] = {{out_fd, POLLIN, 0}, {rep_fd, POLLIN, 0}, {in_fd, POLLOUT, 0}};
+        if (poll(fds, 3, static_cast<int>(std::min<long long>(left.count(), 1000))) < 0 && errno != EINTR) break;
+        if (in_fd >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
+            const ssize_t n = write(in_fd, input.data() + fed, input.size() - fed);
+            if (n > 0) fed += static_cast<std::size_t>(n);
+            if (n < 0 || fed == input.size()) close(in_fd), in_fd = -1;
+        }
+        if (out_fd >= 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR))) {
+            const ssize_t n = read(out_fd, buffer, sizeof buffer);
+            if (n <= 0) close(out_fd), out_fd = -1;
+            else {
+                outcome.output_total += static_cast<std::size_t>(n);
+                const std::size_t room = limits.output_bytes - std::min(limits.output_bytes, outcome.output.size());
+                outcome.output.append(buffer, std::min(room, static_cast<std::size_t>(n)));
+            }
+        }
+        if (rep_fd >= 0 && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) {
+            const ssize_t n = read(rep_fd, buffer, sizeof buffer);
+            if (n <= 0) close(rep_fd), rep_fd = -1;
+            else if (outcome.reply.size() + static_cast<std::size_t>(n) > limits.reply_bytes) {
+                outcome.reply_too_long = true;
+                kill(-pid, SIGKILL);
+                close(rep_fd), rep_fd = -1;
+            } else
+                outcome.reply.append(buffer, static_cast<std::size_t>(n));
+        }
+    }
+    for (int fd : {in_fd, out_fd, rep_fd})
+        if (fd >= 0) close(fd);
+
+    int status = 0;
+    // The outputs are closed, but the child may still be running (it closed them itself): wait
+    // for it within what is left of the deadline, then kill it.
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() >= deadline) {
+            outcome.timed_out = true;
+            kill(-pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            break;
+        }
+        usleep(1000);
+    }
+    kill(-pid, SIGKILL); // whatever it left behind in its group
+    if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) outcome.signal = WTERMSIG(status);
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return outcome;
+}
+
+} // namespace grader

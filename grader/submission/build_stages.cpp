@@ -1,0 +1,86 @@
+#include "submission/build_stages.hpp"
+
+#include "gl/shader.hpp"
+#include "submission/submission.hpp"
+
+#include <cstdint>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace grader {
+namespace fs = std::filesystem;
+
+build_recipe load_recipe(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) throw grader_error(file.string() + ": not found (build the project first: cmake --build --preset default)");
+    build_recipe r;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (line.empty()) continue;
+        const auto eq = line.find('=');
+        if (eq == std::string::npos) throw grader_error(file.string() + ":" + std::to_string(number) + ": no '='");
+        const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+        if (key == "compiler") r.compiler = value;
+        else if (key == "flag") r.flags.push_back(value);
+        else if (key == "include") r.include_dirs.push_back(value);
+        else if (key == "sanitized") r.sanitized = value == "1";
+        else if (key == "runner") r.runner = value;
+        else if (key == "reference_library_dir") r.reference_library_dir = value;
+        else if (key == "source_dir") r.source_dir = value;
+        else throw grader_error(file.string() + ":" + std::to_string(number) + ": unknown key '" + key + "'");
+    }
+    if (r.compiler.empty() || r.runner.empty()) throw grader_error(file.string() + ": incomplete recipe");
+    return r;
+}
+
+namespace {
+
+// FNV-1a: a stable hash of the source and the flags, to name the cache entry.
+std::string cache_key(const std::string& source, const build_recipe& recipe) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](const std::string& text) {
+        for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+        h = (h ^ 0xff) * 1099511628211ull; // a separator, so that "ab"+"c" differs from "a"+"bc"
+    };
+    mix(source);
+    mix(recipe.compiler);
+    for (const auto& f : recipe.flags) mix(f);
+    for (const auto& i : recipe.include_dirs) mix(i);
+    std::ostringstream name;
+    name << std::hex << std::setw(16) << std::setfill('0') << h;
+    return name.str();
+}
+
+} // namespace
+
+stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe, const fs::path& cache_dir,
+                          const process_limits& limits) {
+    stages_build result;
+    const std::string source = fw::read_text_file(stages_cpp);
+    result.library_dir = cache_dir / cache_key(source, recipe);
+    const fs::path library = result.library_dir / "libstages.so";
+    if (fs::exists(library)) {
+        result.ok = result.cached = true;
+        return result;
+    }
+    fs::create_directories(result.library_dir);
+    // Compile a copy named as the student knows it, so that messages say "stages.cpp:12:5".
+    const fs::path copy = result.library_dir / stages_file;
+    fs::copy_file(stages_cpp, copy, fs::copy_options::overwrite_existing);
+
+    std::vector<std::string> argv{recipe.compiler};
+    argv.insert(argv.end(), recipe.flags.begin(), recipe.flags.end());
+    for (const auto& dir : recipe.include_dirs) argv.push_back("-I" + dir);
+    argv.insert(argv.end(), {"-fdiagnostics-color=never", stages_file, "-o", "libstages.so.partial"});
+    const child_outcome compiled = run_child(argv, "", result.library_dir, limits);
+    result.seconds = compiled.seconds;
+    result.log = compiled.output;
+    if (compiled.timed_out) result.log += "\nthe compiler was stopped after " + std::to_string(limits.wall_seconds) + " s";
+    result.ok = compiled.started && compiled.exit_code == 0 && !compiled.timed_out;
+    // Renamed only when complete: a half-written library never counts as a cache hit.
+    if (result.ok) fs::rename(result.library_dir / "libstages.so.partial", library);
+    return result;
+}
+
+} // namespace grader

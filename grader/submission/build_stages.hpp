@@ -1,0 +1,38 @@
+#pragma once
+// Compiles a submission's stages.cpp into libstages.so, with the compiler and flags of the project's
+// own build (build/<preset>/grader_recipe.txt, written by CMake), and keeps the result in a cache
+// keyed by the source and the flags: grading the same source again does not compile again.
+
+#include "sandbox/child_process.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct build_recipe {
+    std::string compiler;
+    std::vector<std::string> flags;
+    std::vector<std::string> include_dirs;
+    bool sanitized = false;                     // sanitizer builds cannot take a memory limit
+    std::filesystem::path runner;               // student_runner
+    std::filesystem::path reference_library_dir; // holds the reference's libstages.so
+    std::filesystem::path source_dir;           // the project
+};
+
+// Reads the recipe; throws grader_error naming the file and the line when it is not readable.
+build_recipe load_recipe(const std::filesystem::path& file);
+
+struct stages_build {
+    bool ok = false;
+    std::string log;                   // the compiler's messages (capped), with the student's file name
+    std::filesystem::path library_dir; // holds libstages.so when ok
+    bool cached = false;
+    double seconds = 0.0;
+};
+
+stages_build build_stages(const std::filesystem::path& stages_cpp, const build_recipe& recipe,
+                          const std::filesystem::path& cache_dir, const process_limits& limits);
+
+} // namespace grader

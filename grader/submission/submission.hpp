@@ -1,0 +1,33 @@
+#pragma once
+// A submission: the two files a student edits, found in a folder. Anything else in the folder is
+// listed and ignored, never built.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+// The grader cannot run at all: bad arguments, missing files, a broken config or build.
+struct grader_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr const char* stages_file = "stages.cpp";
+inline constexpr const char* shader_file = "skinning.vert";
+
+struct submission {
+    std::filesystem::path folder;
+    std::filesystem::path stages_cpp;    // the C++ stages
+    std::filesystem::path vertex_shader; // stage 3
+    std::vector<std::string> ignored_files; // relative to folder, sorted
+};
+
+// A folder with stages.cpp and skinning.vert. Throws grader_error naming what is missing.
+submission find_submission(const std::filesystem::path& folder);
+
+// The student's working tree of the project: student/stages.cpp and shaders/skinning.vert.
+submission working_tree_submission(const std::filesystem::path& source_dir);
+
+} // namespace grader

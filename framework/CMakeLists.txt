@@ -29,7 +29,9 @@ add_library(skinning_gl STATIC
   app/window_run.cpp
 )
 target_include_directories(skinning_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skinning_gl PUBLIC skinning_core glfw PkgConfig::OSMESA PkgConfig::OIIO)
+# OSMesa's headers only: the library is opened at run time (gl/headless_context.cpp).
+target_include_directories(skinning_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(skinning_gl PUBLIC skinning_core glfw PkgConfig::OIIO ${CMAKE_DL_LIBS})
 
 # One program per implementation of the stages: `stages` is an OBJECT library with stages.cpp,
 # `vertex_shader` the default skinning shader, relative to the source root.

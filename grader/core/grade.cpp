@@ -4,6 +4,9 @@
 #include "model/load_model.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 namespace grader {
 namespace {
@@ -25,9 +28,21 @@ check_result not_compiled(const grading_context& context, const char* id, const 
     return r;
 }
 
+// GRADER_TIMING=1 prints how long each part takes, for benchmarking the grader.
+struct timed {
+    const char* what;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    ~timed() {
+        if (std::getenv("GRADER_TIMING"))
+            std::fprintf(stderr, "%s: %.3f s\n", what,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+};
+
 } // namespace
 
 grade_report grade(const grade_request& request) {
+    const timed total{"grading in all"};
     const model human = [&] {
         try {
             return fw::load_model(request.model_dir);

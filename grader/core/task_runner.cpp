@@ -74,6 +74,8 @@ task_reply task_runner::run(task t, const std::string& request) const {
         outcome = run_child(argv, request, work_dir_, limits_);
         unsetenv("LD_BIND_NOW");
     }
+    if (std::getenv("GRADER_TIMING"))
+        std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t), library_dir_.filename().c_str(), outcome.seconds);
     task_reply reply;
     reply.output = outcome.output;
     if (!outcome.started) {

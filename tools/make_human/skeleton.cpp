@@ -1,0 +1,160 @@
+#include "skeleton.hpp"
+
+#include "detmath.hpp"
+
+namespace human {
+
+glm::dvec3 to_side(const glm::dvec3& p, int side) {
+    return side == left ? p : glm::dvec3(-p.x, p.y, p.z);
+}
+
+std::vector<int> skeleton_layout::children(int bone) const {
+    std::vector<int> result;
+    for (int i = 0; i < static_cast<int>(bones.size()); ++i)
+        if (bones[i].parent == bone) result.push_back(i);
+    return result;
+}
+
+namespace {
+
+struct builder {
+    skeleton_layout& s;
+    int add(std::string name, int parent, glm::dvec3 joint, glm::dvec3 tail, double r0, double r1) {
+        bone_def b;
+        b.name = std::move(name);
+        b.parent = parent;
+        b.joint = joint;
+        b.tail = tail;
+        b.joint_radius = r0;
+        b.tail_radius = r1;
+        b.weight_from = joint;
+        b.weight_to = tail;
+        s.bones.push_back(b);
+        return static_cast<int>(s.bones.size()) - 1;
+    }
+};
+
+// Finger measurements, index to little: where the knuckle sits on the palm, how far the finger fans
+// out from the hand's axis, phalanx lengths and thickness. Slightly spread so that the polygoniser
+// keeps them apart; the webbing between them comes from the smooth union with the palm.
+struct finger_spec {
+    double knuckle_along, knuckle_across, spread_degrees;
+    std::array<double, phalanx_count> length;
+    double radius;
+};
+constexpr std::array<finger_spec, 4> finger_specs{{
+    {0.090, -0.0265, -9.0, {0.037, 0.023, 0.019}, 0.0084},
+    {0.095, -0.0085, -2.0, {0.041, 0.026, 0.020}, 0.0087},
+    {0.092, 0.0095, 5.0, {0.039, 0.025, 0.020}, 0.0082},
+    {0.083, 0.0265, 12.0, {0.030, 0.019, 0.017}, 0.0071},
+}};
+
+// A relaxed hand: each finger joint bent a little towards the palm.
+constexpr double rest_curl_degrees = 7.0;
+
+void add_arm(builder& b, skeleton_layout& s, int side) {
+    limb_bones& limb = s.limbs[side];
+    const glm::dvec3 left_arm{det_cos(radians(30.0)), 0.0, -det_sin(radians(30.0))};
+    const glm::dvec3 arm = to_side(left_arm, side);
+    s.arm_direction[side] = arm;
+    const glm::dvec3 sternum = to_side({0.025, -0.005, 1.415}, side);
+    const glm::dvec3 shoulder = to_side({0.175, 0.0, 1.435}, side);
+    const glm::dvec3 elbow = shoulder + 0.28 * arm;
+    const glm::dvec3 wrist = elbow + 0.245 * arm;
+
+    hand_frame h;
+    h.along = arm;
+    h.across = {0.0, 1.0, 0.0};
+    // Palms face the thighs: the normal is the arm direction turned 90 degrees down towards the body.
+    // Mirrored rather than recomputed, because a cross product flips under a mirror.
+    h.palm_normal = to_side(glm::normalize(glm::cross(h.across, left_arm)), side);
+    s.hands[side] = h;
+    const std::string prefix = side == left ? "left_" : "right_";
+
+    limb.clavicle = b.add(prefix + "clavicle", s.chest, sternum, shoulder, 0.05, 0.05);
+    limb.upper_arm = b.add(prefix + "upper_arm", limb.clavicle, shoulder, elbow, 0.049, 0.039);
+    limb.forearm = b.add(prefix + "forearm", limb.upper_arm, elbow, wrist, 0.038, 0.027);
+    const glm::dvec3 middle_knuckle =
+        wrist + finger_specs[1].knuckle_along * h.along + finger_specs[1].knuckle_across * h.across;
+    limb.hand = b.add(prefix + "hand", limb.forearm, wrist, middle_knuckle, 0.03, 0.032);
+
+    static const char* names[finger_count] = {"thumb", "index", "middle", "ring", "little"};
+
+    // The thumb leaves the palm forwards and down, then turns towards the fingertips.
+    {
+        glm::dvec3 joint = wrist + 0.024 * h.along - 0.019 * h.across + 0.006 * h.palm_normal;
+        glm::dvec3 dir = glm::normalize(0.62 * h.along - 0.62 * h.across + 0.42 * h.palm_normal);
+        const std::array<double, phalanx_count> length{0.040, 0.031, 0.026};
+        const std::array<double, phalanx_count + 1> radius{0.0118, 0.0098, 0.0091, 0.0084};
+        int parent = limb.hand;
+        for (int k = 0; k < phalanx_count; ++k) {
+            const glm::dvec3 tail = joint + length[k] * dir;
+            parent = b.add(prefix + names[0] + "_" + std::to_string(k + 1), parent, joint, tail, radius[k],
+                           radius[k + 1]);
+            limb.fingers[0][k] = parent;
+            joint = tail;
+            dir = glm::normalize(dir + 0.22 * h.along + 0.05 * h.palm_normal);
+        }
+    }
+    for (int f = 1; f < finger_count; ++f) {
+        const finger_spec& spec = finger_specs[f - 1];
+        glm::dvec3 joint = wrist + spec.knuckle_along * h.along + spec.knuckle_across * h.across;
+        const double spread = radians(spec.spread_degrees);
+        glm::dvec3 dir = det_cos(spread) * h.along + det_sin(spread) * h.across;
+        const glm::dvec3 curl_axis = glm::cross(h.palm_normal, dir);
+        int parent = limb.hand;
+        for (int k = 0; k < phalanx_count; ++k) {
+            dir = axis_angle(-curl_axis, rest_curl_degrees) * dir;
+            const glm::dvec3 tail = joint + spec.length[k] * dir;
+            const double r0 = spec.radius * (1.0 - 0.07 * k);
+            const double r1 = spec.radius * (1.0 - 0.07 * (k + 1));
+            parent = b.add(prefix + names[f] + "_" + std::to_string(k + 1), parent, joint, tail, r0, r1);
+            limb.fingers[f][k] = parent;
+            joint = tail;
+        }
+    }
+}
+
+void add_leg(builder& b, skeleton_layout& s, int side) {
+    limb_bones& limb = s.limbs[side];
+    const std::string prefix = side == left ? "left_" : "right_";
+    const glm::dvec3 hip = to_side({0.09, 0.0, 0.92}, side);
+    const glm::dvec3 knee = to_side({0.10, -0.008, 0.50}, side);
+    const glm::dvec3 ankle = to_side({0.11, 0.018, 0.085}, side);
+    const glm::dvec3 ball = to_side({0.116, -0.112, 0.024}, side);
+    const glm::dvec3 toe_tip = to_side({0.12, -0.178, 0.018}, side);
+    limb.thigh = b.add(prefix + "thigh", s.root, hip, knee, 0.08, 0.052);
+    limb.shin = b.add(prefix + "shin", limb.thigh, knee, ankle, 0.05, 0.034);
+    limb.foot = b.add(prefix + "foot", limb.shin, ankle, ball, 0.04, 0.03);
+    // The heel hangs behind and below the ankle and must follow the foot, not the shin.
+    s.bones[limb.foot].weight_from = to_side({0.11, 0.045, 0.04}, side);
+    limb.toes = b.add(prefix + "toes", limb.foot, ball, toe_tip, 0.024, 0.018);
+}
+
+} // namespace
+
+skeleton_layout build_skeleton() {
+    skeleton_layout s;
+    builder b{s};
+    s.root = b.add("pelvis", -1, {0.0, 0.0, 0.95}, {0.0, 0.0, 1.06}, 0.13, 0.13);
+    s.spine = b.add("spine", s.root, {0.0, 0.0, 1.06}, {0.0, 0.0, 1.23}, 0.13, 0.13);
+    // The midline joints lie on the z axis, which the poses' twists rely on.
+    s.chest = b.add("chest", s.spine, {0.0, 0.0, 1.23}, {0.0, 0.0, 1.46}, 0.13, 0.13);
+    s.neck = b.add("neck", s.chest, {0.0, 0.0, 1.46}, {0.0, 0.0, 1.565}, 0.064, 0.056);
+    s.head = b.add("head", s.neck, {0.0, 0.0, 1.565}, {0.0, -0.005, 1.70}, 0.085, 0.085);
+    // The trunk bones are thick, so their weight segments stop short of the thin neck, which would
+    // otherwise be taken over by the chest below and the head above.
+    s.bones[s.root].weight_from = {0.0, 0.01, 0.9};
+    s.bones[s.root].weight_to = {0.0, 0.0, 1.0};
+    s.bones[s.spine].weight_to = {0.0, 0.0, 1.2};
+    s.bones[s.chest].weight_from = {0.0, 0.0, 1.24};
+    s.bones[s.chest].weight_to = {0.0, 0.0, 1.34};
+    s.bones[s.head].weight_from = {0.0, -0.01, 1.62};
+    add_arm(b, s, left);
+    add_arm(b, s, right);
+    add_leg(b, s, left);
+    add_leg(b, s, right);
+    return s;
+}
+
+} // namespace human

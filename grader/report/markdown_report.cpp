@@ -1,0 +1,95 @@
+#include "report/markdown_report.hpp"
+
+#include "report/display_text.hpp"
+
+#include <algorithm>
+#include <string>
+#include <string_view>
+
+namespace grader {
+
+namespace {
+
+// Inline text: one line, with a backslash before each character that could start inline markup
+// (emphasis, code, links, HTML, entities, strikethrough, GitHub's $math$) or end a table cell.
+// Block markup cannot start: every line begins with the report's own words, never a student's.
+std::string inline_text(std::string_view raw) {
+    constexpr std::string_view special = "\\`*_[]<>&|~$#";
+    std::string out;
+    for (char ch : display::one_line(raw)) {
+        if (special.find(ch) != std::string_view::npos) out += '\\';
+        out += ch;
+    }
+    return out;
+}
+
+const char* verdict_cell(verdict v) {
+    switch (v) {
+    case verdict::pass:
+        return "\u2705 pass";
+    case verdict::fail:
+        return "\u274C fail";
+    case verdict::not_implemented:
+        return "\U0001F6A7 not implemented";
+    case verdict::error:
+        break;
+    }
+    return "\U0001F4A5 error";
+}
+
+std::string table(const grade_report& report) {
+    std::string md = "| Stage | Points | Verdict | Diagnosis |\n| :--- | ---: | :--- | :--- |\n";
+    for (const check_result& c : report.checks)
+        md += "| " + inline_text(c.title) + " | " + display::format_score(c.points, c.max_points) + " | " +
+              verdict_cell(c.outcome) + " | " + inline_text(c.diagnosis) + " |\n";
+    return md;
+}
+
+std::size_t longest_backtick_run(std::string_view text) {
+    std::size_t longest = 0, run = 0;
+    for (char ch : text) {
+        run = ch == '`' ? run + 1 : 0;
+        longest = std::max(longest, run);
+    }
+    return longest;
+}
+
+// Inside a fence nothing is markup; only a line of as many backticks could close it, so the fence is
+// longer than any run of backticks in the text.
+std::string code_block(const std::vector<std::string>& lines) {
+    std::string body;
+    for (const std::string& line : lines) body += display::printable_text(line) + "\n";
+    const std::string fence(std::max<std::size_t>(3, longest_backtick_run(body) + 1), '`');
+    return fence + "text\n" + body + fence + "\n";
+}
+
+std::string failing_section(const check_result& c) {
+    std::string md = "\n### " + inline_text(c.title) + ": " + to_string(c.outcome) + "\n\n";
+    if (!c.diagnosis.empty()) md += "**Diagnosis:** " + inline_text(c.diagnosis) + "\n";
+    if (!c.details.empty()) md += "\n" + code_block(c.details);
+    return md;
+}
+
+// A file the grader did not use may hold work the student expected to count: say so.
+std::string ignored_files(const grade_report& report) {
+    if (report.ignored_files.empty()) return {};
+    std::string md = "\n**Ignored files** (not used for grading):";
+    for (std::size_t i = 0; i < report.ignored_files.size(); ++i)
+        md += (i == 0 ? " " : ", ") + inline_text(report.ignored_files[i]);
+    return md + "\n";
+}
+
+} // namespace
+
+std::string to_markdown(const grade_report& report) {
+    std::string md =
+        "## Skinning grader: " + display::format_score(report.points(), report.max_points()) + "\n\n";
+    if (!report.submission.empty()) md += "**Submission:** " + inline_text(report.submission) + "\n\n";
+    md += table(report);
+    md += ignored_files(report);
+    for (const check_result& c : report.checks)
+        if (c.outcome != verdict::pass) md += failing_section(c);
+    return md;
+}
+
+} // namespace grader

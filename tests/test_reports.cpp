@@ -1,0 +1,505 @@
+// The report writers on one hand-made report that has every verdict and the text a student's program
+// can put in a diagnosis: markup characters, a control character, a terminal escape, bytes that are
+// not UTF-8, newlines. Each format must stay well-formed, say the same things, and be deterministic.
+
+#include "core/report.hpp"
+#include "report/console.hpp"
+#include "report/display_text.hpp"
+#include "report/json_report.hpp"
+#include "report/junit_report.hpp"
+#include "report/markdown_report.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <clocale>
+#include <cmath>
+#include <cstdio>
+#include <cwchar>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using grader::check_result;
+using grader::grade_report;
+using grader::verdict;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string fffd = "\xEF\xBF\xBD";
+
+const std::string tricky_diagnosis = "bone_rotation[3] | is <wrong> & \"odd\" 'quoted' `code`\nsecond line";
+const std::string long_diagnosis =
+    "Поза 3: кость «forearm.L» повёрнута не туда, because the parent's transform was multiplied on the "
+    "right instead of the left; every child of it inherits the error, so the whole arm is off by up to "
+    "0.42 units at frame 17 and the hand ends up inside the torso Averyveryveryveryveryveryveryveryveryvery"
+    "veryveryveryveryveryveryveryveryveryverylongunbreakableword and then some more words to wrap";
+
+grade_report sample_report() {
+    grade_report r;
+    r.submission = "submissions/ivan <ivanov>";
+    r.checks.push_back({"stage1", "Stage 1. Static pose", 20, 20, verdict::pass, "All six poses match", {}});
+    r.checks.push_back(
+        {"stage2",
+         "Stage 2. Uniforms",
+         12.5,
+         20,
+         verdict::fail,
+         tricky_diagnosis,
+         {"expected `w` = 1 ``` fence", "got \x01 and \xff bytes", "third", "fourth", "fifth"}});
+    r.checks.push_back({"stage3",
+                        "Stage 3. Skinning in the vertex shader",
+                        0,
+                        20,
+                        verdict::not_implemented,
+                        "the vertex shader still returns the input position",
+                        {"expected (1, 2, 3)"}});
+    r.checks.push_back({"stage4",
+                        "Stage 4. Interpolation",
+                        0,
+                        20,
+                        verdict::error,
+                        "crashed: \x1b[2J signal 11 (segmentation fault)",
+                        {"```` four backticks", "line\r\nwith crlf"}});
+    r.checks.push_back({"stage5", "Stage 5. Easing", 9.5, 20, verdict::fail, long_diagnosis, {}});
+    r.ignored_files = {"notes.txt", "helper|x.cpp"};
+    return r;
+}
+
+std::string console_text(const grade_report& r, bool colour) {
+    std::ostringstream out;
+    grader::write_console(out, r, colour);
+    return out.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+// Terminal columns as the C library counts them, independently of the console writer's own table.
+std::size_t columns(std::string_view s) {
+    static const bool utf8_locale = std::setlocale(LC_CTYPE, "C.UTF-8") != nullptr;
+    std::size_t n = 0;
+    while (!s.empty()) {
+        const grader::display::utf8_char c = grader::display::next_utf8(s);
+        const int w = utf8_locale ? wcwidth(static_cast<wchar_t>(c.code)) : 1;
+        n += w < 0 ? 1 : static_cast<std::size_t>(w);
+        s.remove_prefix(c.length);
+    }
+    return n;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The result types
+
+TEST(GradeReport, SumsPointsAndPassesOnlyWhenEveryCheckPasses) {
+    const grade_report r = sample_report();
+    EXPECT_DOUBLE_EQ(r.points(), 42.0);
+    EXPECT_DOUBLE_EQ(r.max_points(), 100.0);
+    EXPECT_FALSE(r.all_passed());
+
+    grade_report good;
+    good.checks.push_back({"stage1", "Stage 1. Static pose", 20, 20, verdict::pass, "", {}});
+    EXPECT_TRUE(good.all_passed());
+    EXPECT_FALSE(grade_report{}.all_passed()) << "nothing graded is not a pass";
+}
+
+TEST(GradeReport, VerdictWords) {
+    EXPECT_STREQ(grader::to_string(verdict::pass), "pass");
+    EXPECT_STREQ(grader::to_string(verdict::fail), "fail");
+    EXPECT_STREQ(grader::to_string(verdict::not_implemented), "not implemented");
+    EXPECT_STREQ(grader::to_string(verdict::error), "error");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Display text
+
+TEST(DisplayText, ReplacesEachMaximalIllFormedSubpart) {
+    using grader::display::valid_utf8;
+    EXPECT_EQ(valid_utf8("Привет €𝄞 ok"), "Привет €𝄞 ok");
+    EXPECT_EQ(valid_utf8("a\xff"
+                         "b"),
+              "a" + fffd + "b");
+    EXPECT_EQ(valid_utf8("\xC0\x80"), fffd + fffd) << "overlong NUL";
+    EXPECT_EQ(valid_utf8("\xED\xA0\x80"), fffd + fffd + fffd) << "a surrogate";
+    EXPECT_EQ(valid_utf8("\xF4\x90\x80\x80"), fffd + fffd + fffd + fffd) << "past U+10FFFF";
+    EXPECT_EQ(valid_utf8("\xE2\x82"
+                         "A"),
+              fffd + "A")
+        << "cut short: one replacement, the A survives";
+    EXPECT_EQ(valid_utf8("\xF0\x9F\x98"), fffd);
+    EXPECT_EQ(valid_utf8(std::string("a\0b", 3)), std::string("a\0b", 3)) << "NUL is valid UTF-8";
+}
+
+TEST(DisplayText, PrintableTextRemovesControlsAndNormalisesLineEnds) {
+    using grader::display::printable_text;
+    EXPECT_EQ(printable_text("a\x01"
+                             "b\x1b[2Jc"),
+              "a" + fffd + "b" + fffd + "[2Jc");
+    EXPECT_EQ(printable_text("one\r\ntwo\rthree\tfour\n"), "one\ntwo\nthree\tfour\n");
+    EXPECT_EQ(printable_text("\xC2\x9B"
+                             "31m"),
+              fffd + "31m")
+        << "C1 CSI";
+    EXPECT_EQ(printable_text("\xEF\xBF\xBE"), fffd) << "U+FFFE is not an XML character";
+    EXPECT_EQ(printable_text("\xE2\x80\xAE"
+                             "evil"),
+              fffd + "evil")
+        << "right-to-left override";
+    EXPECT_EQ(grader::display::one_line("  a \n\t b\r\n"), "a b");
+}
+
+TEST(DisplayText, FormatsPoints) {
+    using grader::display::format_points;
+    EXPECT_EQ(format_points(20), "20");
+    EXPECT_EQ(format_points(12.5), "12.5");
+    EXPECT_EQ(format_points(100.0 / 3), "33.33");
+    EXPECT_EQ(format_points(0.1 + 0.2), "0.3");
+    EXPECT_EQ(format_points(-0.0001), "0");
+    EXPECT_EQ(format_points(-2.5), "-2.5");
+    EXPECT_EQ(format_points(1e300).size(), 301u);
+    EXPECT_EQ(grader::display::format_score(12.5, 20), "12.5/20");
+}
+
+// ---------------------------------------------------------------------------------------------
+// JSON
+
+TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
+    const std::string text = grader::to_json(sample_report());
+    const auto j = nlohmann::ordered_json::parse(text);
+
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : j.items()) keys.push_back(key);
+    EXPECT_THAT(keys, ElementsAre("schema", "submission", "points", "max_points", "passed", "checks",
+                                  "ignored_files"));
+    EXPECT_EQ(j["schema"], "skinning-grader-report/1");
+    EXPECT_EQ(j["submission"], "submissions/ivan <ivanov>");
+    EXPECT_TRUE(j["points"].is_number_integer());
+    EXPECT_EQ(j["points"], 42);
+    EXPECT_EQ(j["max_points"], 100);
+    EXPECT_EQ(j["passed"], false);
+    EXPECT_EQ(j["ignored_files"], nlohmann::json::array({"notes.txt", "helper|x.cpp"}));
+
+    ASSERT_EQ(j["checks"].size(), 5u);
+    const auto& c = j["checks"][1];
+    std::vector<std::string> check_keys;
+    for (const auto& [key, value] : c.items()) check_keys.push_back(key);
+    EXPECT_THAT(check_keys,
+                ElementsAre("id", "title", "points", "max_points", "verdict", "diagnosis", "details"));
+    EXPECT_EQ(c["id"], "stage2");
+    EXPECT_EQ(c["title"], "Stage 2. Uniforms");
+    EXPECT_TRUE(c["points"].is_number_float());
+    EXPECT_EQ(c["points"], 12.5);
+    EXPECT_TRUE(c["max_points"].is_number_integer());
+    EXPECT_EQ(c["verdict"], "fail");
+    EXPECT_EQ(c["diagnosis"], tricky_diagnosis) << "JSON keeps the text as it is";
+    EXPECT_EQ(c["details"][1], "got \x01 and " + fffd + " bytes") << "only the bad byte is replaced";
+    EXPECT_EQ(j["checks"][2]["verdict"], "not implemented");
+    EXPECT_EQ(j["checks"][3]["verdict"], "error");
+    EXPECT_EQ(j["checks"][0]["details"], nlohmann::json::array());
+}
+
+TEST(JsonReport, PrintsWholeNumbersAsIntegersWithTwoSpaceIndent) {
+    const std::string text = grader::to_json(sample_report());
+    EXPECT_THAT(text, HasSubstr("\n  \"points\": 42,\n"));
+    EXPECT_THAT(text, HasSubstr("\n      \"points\": 12.5,\n"));
+    EXPECT_THAT(text, HasSubstr("\n      \"max_points\": 20,\n"));
+    EXPECT_THAT(text, Not(HasSubstr("20.0")));
+    EXPECT_THAT(text, HasSubstr("\\u0001")) << "control characters escaped, not raw";
+    EXPECT_EQ(text.find('\x01'), std::string::npos);
+    EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(JsonReport, RoundsFloatingPointNoiseAndWritesNullForNonFinite) {
+    grade_report r;
+    r.checks.push_back({"a", "A", 0.1 + 0.2, 7.000000000000001, verdict::fail, "", {}});
+    r.checks.push_back({"b", "B", std::numeric_limits<double>::quiet_NaN(), -0.0, verdict::error, "", {}});
+    const auto j = nlohmann::json::parse(grader::to_json(r));
+    EXPECT_EQ(j["checks"][0]["points"], 0.3);
+    EXPECT_TRUE(j["checks"][0]["max_points"].is_number_integer());
+    EXPECT_EQ(j["checks"][0]["max_points"], 7);
+    EXPECT_TRUE(j["checks"][1]["points"].is_null());
+    EXPECT_EQ(grader::to_json(r).find("-0"), std::string::npos);
+    EXPECT_TRUE(j["points"].is_null()) << "a sum with a NaN in it";
+}
+
+TEST(JsonReport, EmptyReportHasEmptyArraysAndDoesNotPass) {
+    const auto j = nlohmann::json::parse(grader::to_json(grade_report{}));
+    EXPECT_EQ(j["checks"], nlohmann::json::array());
+    EXPECT_EQ(j["ignored_files"], nlohmann::json::array());
+    EXPECT_EQ(j["points"], 0);
+    EXPECT_EQ(j["passed"], false);
+}
+
+// ---------------------------------------------------------------------------------------------
+// JUnit XML
+
+struct command_result {
+    int status = -1;
+    std::string output;
+};
+
+command_result run(const std::string& command) {
+    command_result r;
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.output.append(buffer, n);
+    r.status = pclose(pipe);
+    return r;
+}
+
+bool have_xmllint() {
+    return run("command -v xmllint").status == 0;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+// The value of an XPath expression, without the newline xmllint puts after it.
+std::string xpath(const std::string& file, const std::string& expression) {
+    std::string value = run("xmllint --xpath '" + expression + "' " + file).output;
+    if (!value.empty() && value.back() == '\n') value.pop_back();
+    return value;
+}
+
+TEST(JunitReport, IsWellFormedAndCountsFailuresAndErrors) {
+    if (!have_xmllint()) GTEST_SKIP() << "xmllint not installed (Debian: libxml2-utils)";
+    const std::string file = write_temp("skinning_report.xml", grader::to_junit_xml(sample_report()));
+    const command_result lint = run("xmllint --noout " + file);
+    EXPECT_EQ(lint.status, 0) << lint.output;
+
+    EXPECT_EQ(xpath(file, "count(/testsuite/testcase)"), "5");
+    EXPECT_EQ(xpath(file, "string(/testsuite/@name)"), "skinning-grader");
+    EXPECT_EQ(xpath(file, "string(/testsuite/@tests)"), "5");
+    EXPECT_EQ(xpath(file, "string(/testsuite/@failures)"), "3");
+    EXPECT_EQ(xpath(file, "string(/testsuite/@errors)"), "1");
+    EXPECT_EQ(xpath(file, "count(//failure)"), "3");
+    EXPECT_EQ(xpath(file, "count(//error)"), "1");
+    EXPECT_EQ(xpath(file, "count(/testsuite/testcase[1]/*)"), "0") << "a pass has no child";
+    EXPECT_EQ(xpath(file, "string(/testsuite/testcase[2]/@name)"), "stage2: Stage 2. Uniforms");
+    EXPECT_EQ(xpath(file, "string(/testsuite/testcase[2]/@classname)"), "grader");
+    EXPECT_EQ(xpath(file, "string(/testsuite/testcase[2]/failure/@message)"),
+              "bone_rotation[3] | is <wrong> & \"odd\" 'quoted' `code` second line");
+    EXPECT_EQ(xpath(file, "string(/testsuite/testcase[3]/failure/@type)"), "not implemented");
+    EXPECT_EQ(xpath(file, "string(/testsuite/properties/property[@name=\"points\"]/@value)"), "42");
+    EXPECT_EQ(xpath(file, "string(/testsuite/properties/property[@name=\"submission\"]/@value)"),
+              "submissions/ivan <ivanov>");
+    EXPECT_THAT(xpath(file, "string(/testsuite/testcase[2]/failure)"),
+                HasSubstr("Points: 12.5/20\n" + tricky_diagnosis + "\nexpected `w` = 1 ``` fence\ngot " +
+                          fffd + " and " + fffd + " bytes\nthird"));
+    EXPECT_THAT(xpath(file, "string(/testsuite/testcase[4]/error)"), HasSubstr("line\nwith crlf"));
+}
+
+TEST(JunitReport, HasNoForbiddenBytesAndNoTimestamps) {
+    const std::string xml = grader::to_junit_xml(sample_report());
+    EXPECT_EQ(xml, grader::display::valid_utf8(xml));
+    for (unsigned char c : xml) EXPECT_TRUE(c >= 0x20 || c == '\n') << "byte " << int(c);
+    EXPECT_THAT(xml, Not(HasSubstr("timestamp")));
+    EXPECT_THAT(xml, Not(HasSubstr("time=")));
+    EXPECT_THAT(xml, HasSubstr("&lt;wrong&gt; &amp; &quot;odd&quot; &apos;quoted&apos;"));
+}
+
+TEST(JunitReport, EmptyReportIsWellFormed) {
+    if (!have_xmllint()) GTEST_SKIP() << "xmllint not installed (Debian: libxml2-utils)";
+    const std::string file = write_temp("skinning_empty.xml", grader::to_junit_xml(grade_report{}));
+    EXPECT_EQ(run("xmllint --noout " + file).status, 0);
+    EXPECT_EQ(xpath(file, "string(/testsuite/@tests)"), "0");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Markdown
+
+// Cells of a table row, split at the pipes that are not escaped.
+std::vector<std::string> cells(const std::string& row) {
+    std::vector<std::string> result;
+    std::string cell;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+        if (row[i] == '\\' && i + 1 < row.size()) {
+            cell += row.substr(i, 2);
+            ++i;
+        } else if (row[i] == '|') {
+            result.push_back(cell);
+            cell.clear();
+        } else {
+            cell += row[i];
+        }
+    }
+    result.push_back(cell);
+    // "| a | b |" splits into "", " a ", " b ", "": drop the outer two
+    return std::vector<std::string>(result.begin() + 1, result.end() - 1);
+}
+
+TEST(MarkdownReport, HasOneTableRowPerCheckWithEscapedPipes) {
+    const std::string md = grader::to_markdown(sample_report());
+    EXPECT_EQ(lines_of(md).front(), "## Skinning grader: 42/100");
+    std::vector<std::string> rows;
+    for (const std::string& line : lines_of(md))
+        if (line.starts_with("|")) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 2u + 5u) << md;
+    EXPECT_EQ(rows[0], "| Stage | Points | Verdict | Diagnosis |");
+    for (const std::string& row : rows) EXPECT_EQ(cells(row).size(), 4u) << row;
+    EXPECT_THAT(
+        rows[3],
+        HasSubstr("bone\\_rotation\\[3\\] \\| is \\<wrong\\> \\& \"odd\" 'quoted' \\`code\\` second line"));
+    EXPECT_THAT(rows[3], HasSubstr("| 12.5/20 |"));
+    EXPECT_THAT(md, HasSubstr("helper\\|x.cpp"));
+}
+
+TEST(MarkdownReport, FailingChecksGetSectionsWithFencesLongerThanTheirBackticks) {
+    const std::string md = grader::to_markdown(sample_report());
+    EXPECT_THAT(md, Not(HasSubstr("### Stage 1.")));
+    EXPECT_THAT(md, HasSubstr("### Stage 2. Uniforms: fail\n"));
+    EXPECT_THAT(md, HasSubstr("### Stage 3. Skinning in the vertex shader: not implemented\n"));
+    EXPECT_THAT(md, HasSubstr("### Stage 4. Interpolation: error\n"));
+    EXPECT_THAT(md, HasSubstr("````text\nexpected `w` = 1 ``` fence\ngot " + fffd + " and " + fffd +
+                              " bytes\nthird\nfourth\nfifth\n````\n"));
+    EXPECT_THAT(md, HasSubstr("`````text\n```` four backticks\nline\nwith crlf\n`````\n"));
+    EXPECT_THAT(md, HasSubstr("```text\nexpected (1, 2, 3)\n```\n"));
+    EXPECT_EQ(md, grader::display::valid_utf8(md));
+    for (unsigned char c : md) EXPECT_TRUE(c >= 0x20 || c == '\n') << "byte " << int(c);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Console
+
+TEST(ConsoleReport, PlainHasNoEscapesAndColouredHasThem) {
+    const std::string plain = console_text(sample_report(), false);
+    EXPECT_EQ(plain.find('\x1b'), std::string::npos) << "not even the student's";
+    const std::string coloured = console_text(sample_report(), true);
+    EXPECT_THAT(coloured, HasSubstr("\x1b[32mpass\x1b[0m"));
+    EXPECT_THAT(coloured, HasSubstr("\x1b[31mfail\x1b[0m"));
+    EXPECT_THAT(coloured, HasSubstr("\x1b[33mnot implemented\x1b[0m"));
+    EXPECT_THAT(coloured, HasSubstr("\x1b[31merror\x1b[0m"));
+    EXPECT_THAT(coloured, Not(HasSubstr("\x1b[2J")));
+}
+
+TEST(ConsoleReport, OneLinePerCheckThenDetailsThenTotal) {
+    const std::string plain = console_text(sample_report(), false);
+    const std::vector<std::string> lines = lines_of(plain);
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.back(), "Total: 42/100");
+    EXPECT_EQ(lines[0],
+              "Stage 1. Static pose                      20/20  pass             All six poses match");
+    EXPECT_EQ(
+        lines[1],
+        "Stage 2. Uniforms                       12.5/20  fail             bone_rotation[3] | is <wrong> &");
+    EXPECT_EQ(lines[2], std::string(66, ' ') + "\"odd\" 'quoted' `code` second line");
+    EXPECT_THAT(plain, HasSubstr("\n    expected `w` = 1 ``` fence\n    got " + fffd + " and " + fffd +
+                                 " bytes\n    third\n    \u2026 and 2 more\n"));
+    EXPECT_THAT(plain, Not(HasSubstr("fourth")));
+    EXPECT_THAT(plain, HasSubstr("\n    line with crlf\n"));
+    EXPECT_THAT(plain, HasSubstr("Ignored files (not used for grading): notes.txt, helper|x.cpp\n"));
+    for (const std::string& line : lines) {
+        EXPECT_LE(columns(line), 100u) << line;
+        EXPECT_FALSE(line.ends_with(" ")) << "trailing space: " << line;
+    }
+}
+
+TEST(ConsoleReport, WrapsALongDiagnosisUnderItsColumnAndCutsIt) {
+    const std::vector<std::string> lines = lines_of(console_text(sample_report(), false));
+    const auto first = std::find_if(lines.begin(), lines.end(),
+                                    [](const std::string& l) { return l.starts_with("Stage 5."); });
+    ASSERT_NE(first, lines.end());
+    const std::size_t column = first->find("Поза");
+    ASSERT_NE(column, std::string::npos);
+    ASSERT_LT(first + 2, lines.end() - 1);
+    for (auto l = first + 1; l != first + 3; ++l) {
+        EXPECT_EQ(l->find_first_not_of(' '), column) << *l;
+    }
+    EXPECT_TRUE((first + 2)->ends_with("\u2026")) << "three lines at most, the rest cut";
+    EXPECT_EQ(*(first + 3), "Ignored files (not used for grading): notes.txt, helper|x.cpp");
+}
+
+TEST(ConsoleReport, CountsWideCharactersAsTwoColumns) {
+    grade_report r;
+    std::string wide;
+    for (int i = 0; i < 30; ++i) wide += "骨骼动画🦴 ";
+    r.checks.push_back({"stage1", "第一阶段。静态姿势 🦴", 0, 20, verdict::fail, wide, {wide}});
+    const std::vector<std::string> lines = lines_of(console_text(r, false));
+    ASSERT_EQ(lines.size(), 5u) << "three lines of diagnosis, one detail, the total";
+    for (const std::string& line : lines) EXPECT_LE(columns(line), 100u) << line;
+    EXPECT_GE(columns(lines[0]), 90u) << "filled, not cut early: " << lines[0];
+    EXPECT_GE(columns(lines[3]), 90u) << "filled, not cut early: " << lines[3];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Any bytes at all
+
+std::string random_bytes(std::mt19937& rng) {
+    std::uniform_int_distribution<int> length(0, 80), byte(0, 255);
+    std::string s(static_cast<std::size_t>(length(rng)), '\0');
+    for (char& c : s) c = static_cast<char>(byte(rng));
+    return s;
+}
+
+grade_report random_report() {
+    std::mt19937 rng(20211110);
+    grade_report r;
+    r.submission = random_bytes(rng);
+    for (int i = 0; i < 40; ++i) {
+        check_result c{random_bytes(rng),           random_bytes(rng), 1.5, 2,
+                       static_cast<verdict>(i % 4), random_bytes(rng), {}};
+        for (int d = 0; d < 4; ++d) c.details.push_back(random_bytes(rng));
+        r.checks.push_back(c);
+    }
+    r.ignored_files = {random_bytes(rng), random_bytes(rng)};
+    return r;
+}
+
+TEST(Reports, RandomBytesKeepEveryFormatWellFormed) {
+    const grade_report r = random_report();
+    const auto j = nlohmann::json::parse(grader::to_json(r));
+    EXPECT_EQ(j["checks"].size(), 40u);
+
+    const std::string xml = grader::to_junit_xml(r);
+    for (unsigned char c : xml) ASSERT_TRUE(c >= 0x20 || c == '\n' || c == '\t') << "byte " << int(c);
+    if (have_xmllint()) {
+        const std::string file = write_temp("skinning_random.xml", xml);
+        const command_result lint = run("xmllint --noout " + file);
+        EXPECT_EQ(lint.status, 0) << lint.output;
+        EXPECT_EQ(xpath(file, "count(/testsuite/testcase)"), "40");
+    }
+
+    const std::string md = grader::to_markdown(r);
+    EXPECT_EQ(md, grader::display::valid_utf8(md));
+    std::size_t rows = 0;
+    for (const std::string& line : lines_of(md))
+        if (line.starts_with("|")) {
+            ++rows;
+            EXPECT_EQ(cells(line).size(), 4u) << line;
+        }
+    EXPECT_EQ(rows, 2u + 40u);
+
+    const std::string plain = console_text(r, false);
+    EXPECT_EQ(plain.find('\x1b'), std::string::npos);
+    for (const std::string& line : lines_of(plain)) EXPECT_LE(columns(line), 100u) << line;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Determinism
+
+TEST(Reports, SameReportGivesSameBytes) {
+    const grade_report r = sample_report();
+    EXPECT_EQ(grader::to_json(r), grader::to_json(sample_report()));
+    EXPECT_EQ(grader::to_junit_xml(r), grader::to_junit_xml(sample_report()));
+    EXPECT_EQ(grader::to_markdown(r), grader::to_markdown(sample_report()));
+    EXPECT_EQ(console_text(r, true), console_text(sample_report(), true));
+    EXPECT_EQ(console_text(r, false), console_text(sample_report(), false));
+}
+
+} // namespace

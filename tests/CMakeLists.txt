@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # One test program per file; LIBS are what it links besides GoogleTest, DEFINITIONS extra
@@ -18,3 +19,6 @@ set(program_paths REFERENCE_PROGRAM="$<TARGET_FILE:skinning_reference>" STUDENT_
 skinning_test(test_headless_render LIBS skinning_gl DEFINITIONS ${program_paths})
 skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
 skinning_test(test_loader LIBS skinning_core GTest::gmock)
+skinning_test(test_human_assets LIBS make_human_lib skinning_core)
+skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)
+skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")

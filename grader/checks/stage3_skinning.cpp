@@ -56,7 +56,8 @@ frame skin_on_cpu(const model& m, const std::vector<bone_pose>& bones, const glm
             n += w[k] * (rule.translate_normals ? apply(b, v.normal) : apply_to_direction(b, v.normal));
         }
         f[i].position = rule.model_first ? p : glm::vec3(applied * glm::vec4(p, 1.f));
-        f[i].normal = glm::normalize(glm::mat3(rule.model_first ? glm::mat4(1.f) : applied) * n);
+        // Moving `model` before the bones is a mistake students make for positions; normals keep it.
+        f[i].normal = glm::normalize(glm::mat3(applied) * n);
     }
     return f;
 }

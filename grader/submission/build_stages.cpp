@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <unistd.h>
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -64,22 +65,32 @@ stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe
         result.ok = result.cached = true;
         return result;
     }
-    fs::create_directories(result.library_dir);
-    // Compile a copy named as the student knows it, so that messages say "stages.cpp:12:5".
-    const fs::path copy = result.library_dir / stages_file;
-    fs::copy_file(stages_cpp, copy, fs::copy_options::overwrite_existing);
+    // Compiled in a folder of this process's own, so that two graders building the same source
+    // at once (a class graded in parallel) never share a half-written file.
+    const fs::path scratch = cache_dir / ("building-" + std::to_string(::getpid()));
+    fs::remove_all(scratch);
+    fs::create_directories(scratch);
+    // A copy named as the student knows it, so that messages say "stages.cpp:12:5".
+    fs::copy_file(stages_cpp, scratch / stages_file, fs::copy_options::overwrite_existing);
 
     std::vector<std::string> argv{recipe.compiler};
     argv.insert(argv.end(), recipe.flags.begin(), recipe.flags.end());
     for (const auto& dir : recipe.include_dirs) argv.push_back("-I" + dir);
-    argv.insert(argv.end(), {"-fdiagnostics-color=never", stages_file, "-o", "libstages.so.partial"});
-    const child_outcome compiled = run_child(argv, "", result.library_dir, limits);
+    argv.insert(argv.end(), {"-fdiagnostics-color=never", stages_file, "-o", "libstages.so"});
+    const child_outcome compiled = run_child(argv, "", scratch, limits);
     result.seconds = compiled.seconds;
     result.log = compiled.output;
     if (compiled.timed_out) result.log += "\nthe compiler was stopped after " + std::to_string(limits.wall_seconds) + " s";
     result.ok = compiled.started && compiled.exit_code == 0 && !compiled.timed_out;
-    // Renamed only when complete: a half-written library never counts as a cache hit.
-    if (result.ok) fs::rename(result.library_dir / "libstages.so.partial", library);
+    if (result.ok) {
+        // Renamed only when complete: a half-written library never counts as a cache hit.
+        fs::create_directories(result.library_dir);
+        fs::rename(scratch / "libstages.so", library);
+    } else {
+        result.library_dir = scratch; // kept for a look; the next build of this source starts afresh
+        return result;
+    }
+    fs::remove_all(scratch);
     return result;
 }
 

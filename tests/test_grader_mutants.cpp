@@ -1,0 +1,162 @@
+// The grader graded: the reference gets full marks, the untouched skeleton zero on every stage,
+// each mutant (tests/submissions/mutants.json) fails exactly its own stage with the matching
+// diagnosis, and each differently written correct solution gets full marks. Every submission is
+// built and graded by the real grader program, as an instructor would run it.
+
+#include "support/run_program.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test_support::quoted;
+
+const fs::path source_dir = SKINNING_SOURCE_DIR;
+
+std::string read(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+const json& cases() {
+    static const json all = json::parse(read(source_dir / "tests/submissions/mutants.json"));
+    return all;
+}
+
+std::vector<std::string> names(const char* list) {
+    std::vector<std::string> result;
+    for (const json& c : cases()[list]) result.push_back(c["name"]);
+    return result;
+}
+
+const json& find(const char* list, const std::string& name) {
+    for (const json& c : cases()[list])
+        if (c["name"] == name) return c;
+    throw std::runtime_error("no case " + name);
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("skinning-grader-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// The reference's two files with the edits applied; fails the test if an edit does not apply.
+fs::path make_submission(const json& c, const fs::path& dir) {
+    std::map<std::string, std::string> files{{"stages.cpp", read(source_dir / "reference/stages.cpp")},
+                                             {"skinning.vert", read(source_dir / "reference/skinning.vert")}};
+    for (const json& edit : c["edits"]) {
+        std::string& text = files.at(edit["file"]);
+        const std::string from = edit["from"], to = edit["to"];
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << c["name"] << ": edit does not apply: " << from;
+        EXPECT_EQ(text.find(from, at + 1), std::string::npos) << c["name"] << ": edit applies twice: " << from;
+        if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    const fs::path folder = dir / "submission";
+    fs::create_directories(folder);
+    for (const auto& [name, text] : files) std::ofstream(folder / name, std::ios::binary) << text;
+    return folder;
+}
+
+struct graded {
+    int exit_code;
+    std::string output;
+    json report;
+};
+
+graded grade(const fs::path& folder, const fs::path& dir) {
+    const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) + " --no-colour --out " +
+                                             quoted((dir / "report").string()));
+    json report;
+    if (fs::exists(dir / "report/report.json")) report = json::parse(read(dir / "report/report.json"));
+    return {r.exit_code, r.output, report};
+}
+
+const json& check(const json& report, const std::string& id) {
+    for (const json& c : report["checks"])
+        if (c["id"] == id) return c;
+    static const json none;
+    ADD_FAILURE() << "no check " << id;
+    return none;
+}
+
+const std::vector<std::string> stage_ids{"stage1", "stage2", "stage3", "stage4", "stage5"};
+
+class Mutant : public testing::TestWithParam<std::string> {};
+
+TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
+    const json& c = find("mutants", GetParam());
+    const fs::path dir = fresh_dir(GetParam());
+    const graded g = grade(make_submission(c, dir), dir);
+    ASSERT_EQ(g.exit_code, 1) << g.output;
+    for (const std::string& id : stage_ids) {
+        const json& result = check(g.report, id);
+        if (id == c["stage"]) {
+            EXPECT_EQ(result["verdict"], c.value("verdict", "fail")) << id << ":\n" << g.output;
+            EXPECT_NE(result["diagnosis"].get<std::string>().find(c["diagnosis"].get<std::string>()), std::string::npos)
+                << id << " diagnosis: " << result["diagnosis"] << "\nexpected it to mention: " << c["diagnosis"];
+            EXPECT_LT(result["points"].get<double>(), result["max_points"].get<double>());
+        } else {
+            EXPECT_EQ(result["verdict"], "pass") << id << " should not be affected by " << GetParam() << ":\n" << g.output;
+        }
+    }
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, Mutant, testing::ValuesIn(names("mutants")));
+
+class CorrectVariant : public testing::TestWithParam<std::string> {};
+
+TEST_P(CorrectVariant, GetsFullMarks) {
+    const fs::path dir = fresh_dir(GetParam());
+    const graded g = grade(make_submission(find("correct", GetParam()), dir), dir);
+    EXPECT_EQ(g.exit_code, 0) << g.output;
+    EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
+    for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariant, testing::ValuesIn(names("correct")));
+
+TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
+    const fs::path dir = fresh_dir("skeleton");
+    const fs::path folder = dir / "submission";
+    fs::create_directories(folder);
+    fs::copy_file(source_dir / "student/stages.cpp", folder / "stages.cpp");
+    fs::copy_file(source_dir / "shaders/skinning.vert", folder / "skinning.vert");
+    const graded g = grade(folder, dir);
+    EXPECT_EQ(g.exit_code, 1) << g.output;
+    EXPECT_EQ(g.report["points"], 0) << g.output;
+    for (const json& result : g.report["checks"]) {
+        EXPECT_EQ(result["verdict"], "not implemented") << result.dump(2);
+        EXPECT_NE(result["diagnosis"].get<std::string>().find("not implemented yet"), std::string::npos) << result.dump(2);
+        EXPECT_TRUE(result["details"].empty()) << "no wall of numbers for untouched work: " << result.dump(2);
+    }
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(Grading, TwiceGivesIdenticalReports) {
+    const fs::path dir = fresh_dir("twice");
+    const fs::path folder = make_submission(find("mutants", "parent_on_wrong_side"), dir);
+    grade(folder, dir);
+    const std::string first_json = read(dir / "report/report.json"), first_xml = read(dir / "report/report.xml"),
+                      first_md = read(dir / "report/report.md");
+    grade(folder, dir);
+    EXPECT_EQ(first_json, read(dir / "report/report.json"));
+    EXPECT_EQ(first_xml, read(dir / "report/report.xml"));
+    EXPECT_EQ(first_md, read(dir / "report/report.md"));
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+} // namespace

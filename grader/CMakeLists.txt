@@ -50,6 +50,7 @@ add_subdirectory(report)
 
 add_library(grader_core STATIC
   core/config.cpp
+  core/fingerprint.cpp
   core/grade.cpp
   core/task_runner.cpp
   checks/compare.cpp

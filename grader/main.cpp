@@ -45,13 +45,21 @@ arguments parse(int argc, char** argv) {
             if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
             return argv[++i];
         };
-        if (arg == "--help" || arg == "-h") a.help = true;
-        else if (arg == "--config") a.config = value();
-        else if (arg == "--out") a.out = value();
-        else if (arg == "--no-colour" || arg == "--no-color") a.colour = false;
-        else if (!arg.empty() && arg[0] == '-') throw std::invalid_argument("unknown option '" + arg + "'");
-        else if (a.folder.empty()) a.folder = arg;
-        else throw std::invalid_argument("more than one folder given: '" + a.folder.string() + "' and '" + arg + "'");
+        if (arg == "--help" || arg == "-h")
+            a.help = true;
+        else if (arg == "--config")
+            a.config = value();
+        else if (arg == "--out")
+            a.out = value();
+        else if (arg == "--no-colour" || arg == "--no-color")
+            a.colour = false;
+        else if (!arg.empty() && arg[0] == '-')
+            throw std::invalid_argument("unknown option '" + arg + "'");
+        else if (a.folder.empty())
+            a.folder = arg;
+        else
+            throw std::invalid_argument("more than one folder given: '" + a.folder.string() + "' and '" +
+                                        arg + "'");
     }
     return a;
 }
@@ -80,7 +88,8 @@ int main(int argc, char** argv) {
         grader::grade_request request;
         request.recipe = grader::load_recipe(GRADER_RECIPE);
         const fs::path source = request.recipe.source_dir;
-        request.work = args.folder.empty() ? grader::working_tree_submission(source) : grader::find_submission(args.folder);
+        request.work = args.folder.empty() ? grader::working_tree_submission(source)
+                                           : grader::find_submission(args.folder);
         if (!args.config.empty()) request.config = grader::load_config(args.config);
         request.model_dir = source / "assets/human";
         request.out_dir = args.out;
@@ -92,8 +101,8 @@ int main(int argc, char** argv) {
         write_file(args.out / "report.json", grader::to_json(report));
         write_file(args.out / "report.xml", grader::to_junit_xml(report));
         write_file(args.out / "report.md", grader::to_markdown(report));
-        std::cout << "Reports: " << (args.out / "report.json").string() << ", report.xml (JUnit), report.md; images in "
-                  << (args.out / "images").string() << "\n";
+        std::cout << "Reports: " << (args.out / "report.json").string()
+                  << ", report.xml (JUnit), report.md; images in " << (args.out / "images").string() << "\n";
         return report.all_passed() ? all_passed : some_failed;
     } catch (const std::exception& e) {
         std::cerr << "grade: " << e.what() << '\n';

@@ -45,7 +45,8 @@ const json& find(const char* list, const std::string& name) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("skinning-grader-" + name + "-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("skinning-grader-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -60,7 +61,8 @@ fs::path make_submission(const json& c, const fs::path& dir) {
         const std::string from = edit["from"], to = edit["to"];
         const auto at = text.find(from);
         EXPECT_NE(at, std::string::npos) << c["name"] << ": edit does not apply: " << from;
-        EXPECT_EQ(text.find(from, at + 1), std::string::npos) << c["name"] << ": edit applies twice: " << from;
+        EXPECT_EQ(text.find(from, at + 1), std::string::npos)
+            << c["name"] << ": edit applies twice: " << from;
         if (at != std::string::npos) text.replace(at, from.size(), to);
     }
     const fs::path folder = dir / "submission";
@@ -76,8 +78,8 @@ struct graded {
 };
 
 graded grade(const fs::path& folder, const fs::path& dir) {
-    const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) + " --no-colour --out " +
-                                             quoted((dir / "report").string()));
+    const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                             " --no-colour --out " + quoted((dir / "report").string()));
     json report;
     if (fs::exists(dir / "report/report.json")) report = json::parse(read(dir / "report/report.json"));
     return {r.exit_code, r.output, report};
@@ -104,11 +106,14 @@ TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
         const json& result = check(g.report, id);
         if (id == c["stage"]) {
             EXPECT_EQ(result["verdict"], c.value("verdict", "fail")) << id << ":\n" << g.output;
-            EXPECT_NE(result["diagnosis"].get<std::string>().find(c["diagnosis"].get<std::string>()), std::string::npos)
-                << id << " diagnosis: " << result["diagnosis"] << "\nexpected it to mention: " << c["diagnosis"];
+            EXPECT_NE(result["diagnosis"].get<std::string>().find(c["diagnosis"].get<std::string>()),
+                      std::string::npos)
+                << id << " diagnosis: " << result["diagnosis"]
+                << "\nexpected it to mention: " << c["diagnosis"];
             EXPECT_LT(result["points"].get<double>(), result["max_points"].get<double>());
         } else {
-            EXPECT_EQ(result["verdict"], "pass") << id << " should not be affected by " << GetParam() << ":\n" << g.output;
+            EXPECT_EQ(result["verdict"], "pass") << id << " should not be affected by " << GetParam() << ":\n"
+                                                 << g.output;
         }
     }
     if (!HasFailure()) fs::remove_all(dir);
@@ -140,7 +145,8 @@ TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     EXPECT_EQ(g.report["points"], 0) << g.output;
     for (const json& result : g.report["checks"]) {
         EXPECT_EQ(result["verdict"], "not implemented") << result.dump(2);
-        EXPECT_NE(result["diagnosis"].get<std::string>().find("not implemented yet"), std::string::npos) << result.dump(2);
+        EXPECT_NE(result["diagnosis"].get<std::string>().find("not implemented yet"), std::string::npos)
+            << result.dump(2);
         EXPECT_TRUE(result["details"].empty()) << "no wall of numbers for untouched work: " << result.dump(2);
     }
     if (!HasFailure()) fs::remove_all(dir);
@@ -150,8 +156,8 @@ TEST(Grading, TwiceGivesIdenticalReports) {
     const fs::path dir = fresh_dir("twice");
     const fs::path folder = make_submission(find("mutants", "parent_on_wrong_side"), dir);
     grade(folder, dir);
-    const std::string first_json = read(dir / "report/report.json"), first_xml = read(dir / "report/report.xml"),
-                      first_md = read(dir / "report/report.md");
+    const std::string first_json = read(dir / "report/report.json"),
+                      first_xml = read(dir / "report/report.xml"), first_md = read(dir / "report/report.md");
     grade(folder, dir);
     EXPECT_EQ(first_json, read(dir / "report/report.json"));
     EXPECT_EQ(first_xml, read(dir / "report/report.xml"));

@@ -6,10 +6,14 @@
 
 namespace grader {
 
-// Stage 1 also returns the reference's compositions of test_poses(), which stage 3 uses.
-check_result check_stage1(const grading_context& context, std::vector<std::vector<bone_pose>>& reference_globals);
+// The reference's compositions of test_poses(): what stage 1 expects and what stage 3 skins with.
+std::vector<std::vector<bone_pose>> reference_compositions(const grading_context& context);
+
+check_result check_stage1(const grading_context& context,
+                          const std::vector<std::vector<bone_pose>>& reference_globals);
 check_result check_stage2(const grading_context& context);
-check_result check_stage3(const grading_context& context, const std::vector<std::vector<bone_pose>>& reference_globals);
+check_result check_stage3(const grading_context& context,
+                          const std::vector<std::vector<bone_pose>>& reference_globals);
 check_result check_stage4(const grading_context& context);
 check_result check_stage5(const grading_context& context);
 check_result check_images(const grading_context& context);

@@ -39,12 +39,14 @@ std::string number(float v) {
     return text;
 }
 
-std::string describe(const glm::vec3& v) { return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")"; }
+std::string describe(const glm::vec3& v) {
+    return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")";
+}
 
 std::string describe(const bone_pose& p) {
     return "rotation (w, x, y, z) = (" + number(p.rotation.w) + ", " + number(p.rotation.x) + ", " +
-           number(p.rotation.y) + ", " + number(p.rotation.z) + "), scale " + number(p.scale) + ", translation " +
-           describe(p.translation);
+           number(p.rotation.y) + ", " + number(p.rotation.z) + "), scale " + number(p.scale) +
+           ", translation " + describe(p.translation);
 }
 
 } // namespace grader

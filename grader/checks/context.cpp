@@ -17,7 +17,8 @@ struct lcg {
 };
 
 bone_pose random_bone_pose(lcg& random) {
-    const glm::vec3 axis = glm::normalize(glm::vec3(random.between(-1, 1), random.between(-1, 1), random.between(0.1f, 1)));
+    const glm::vec3 axis =
+        glm::normalize(glm::vec3(random.between(-1, 1), random.between(-1, 1), random.between(0.1f, 1)));
     bone_pose p;
     p.rotation = glm::angleAxis(random.between(-1.2f, 1.2f), axis);
     p.scale = random.uniform() < 0.3f ? random.between(0.8f, 1.25f) : 1.f;
@@ -62,7 +63,8 @@ check_result& passed(check_result& result) {
     return result;
 }
 
-check_result& failed(check_result& result, verdict outcome, std::string diagnosis, std::vector<std::string> details) {
+check_result& failed(check_result& result, verdict outcome, std::string diagnosis,
+                     std::vector<std::string> details) {
     result.outcome = outcome;
     result.points = 0;
     result.diagnosis = std::move(diagnosis);

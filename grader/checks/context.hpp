@@ -34,6 +34,7 @@ check_result& errored(check_result& result, const task_reply& reply);
 
 // Awards all points, or none.
 check_result& passed(check_result& result);
-check_result& failed(check_result& result, verdict outcome, std::string diagnosis, std::vector<std::string> details);
+check_result& failed(check_result& result, verdict outcome, std::string diagnosis,
+                     std::vector<std::string> details);
 
 } // namespace grader

@@ -3,8 +3,8 @@
 // pixel matches when it lies within the range of the reference's pixels in a small neighbourhood
 // (as the Khronos conformance tests allow), give or take a tolerance per channel.
 
-#include "checks/compare.hpp"
 #include "checks/checks.hpp"
+#include "checks/compare.hpp"
 #include "model/byte_writer.hpp"
 
 #include <OpenImageIO/imagebuf.h>
@@ -27,7 +27,8 @@ struct frame_comparison {
     OIIO::ImageBuf diff; // |student - reference|, brightened
 };
 
-frame_comparison compare_frame(const OIIO::ImageBuf& student, const OIIO::ImageBuf& reference, const tolerances& tol) {
+frame_comparison compare_frame(const OIIO::ImageBuf& student, const OIIO::ImageBuf& reference,
+                               const tolerances& tol) {
     const int window = 2 * tol.image_neighbourhood + 1;
     const OIIO::ImageBuf high = OIIO::ImageBufAlgo::dilate(reference, window, window);
     const OIIO::ImageBuf low = OIIO::ImageBufAlgo::erode(reference, window, window);
@@ -39,8 +40,8 @@ frame_comparison compare_frame(const OIIO::ImageBuf& student, const OIIO::ImageB
     const auto& spec = student.spec();
     c.fraction = static_cast<double>(stats.nfail) / (static_cast<double>(spec.width) * spec.height);
     const float gain[4] = {4.f, 4.f, 4.f, 0.f}, opaque[4] = {0.f, 0.f, 0.f, 1.f};
-    c.diff = OIIO::ImageBufAlgo::mad(OIIO::ImageBufAlgo::absdiff(student, reference), OIIO::cspan<float>(gain),
-                                     OIIO::cspan<float>(opaque));
+    c.diff = OIIO::ImageBufAlgo::mad(OIIO::ImageBufAlgo::absdiff(student, reference),
+                                     OIIO::cspan<float>(gain), OIIO::cspan<float>(opaque));
     return c;
 }
 
@@ -95,7 +96,8 @@ check_result check_images(const grading_context& context) {
             continue;
         }
         result.details.push_back("time " + number(times[k]) + ": " + std::to_string(c.failing) + " pixels (" +
-                                 number(static_cast<float>(100.0 * c.fraction)) + "%) differ; see images/diff_" + name + ".png");
+                                 number(static_cast<float>(100.0 * c.fraction)) +
+                                 "%) differ; see images/diff_" + name + ".png");
     }
     if (matching == static_cast<int>(times.size())) return passed(result);
     result.outcome = verdict::fail;

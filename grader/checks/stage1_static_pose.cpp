@@ -1,7 +1,7 @@
 // Stage 1. Static pose: compose_pose on the model's six poses and on random ones.
 
-#include "checks/compare.hpp"
 #include "checks/checks.hpp"
+#include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
 #include <functional>
@@ -33,9 +33,11 @@ struct mistake {
 
 const std::vector<mistake>& known_mistakes() {
     static const std::vector<mistake> list{
-        {"the parent is multiplied on the wrong side: use result[parent] * pose[i], not pose[i] * result[parent]",
+        {"the parent is multiplied on the wrong side: use result[parent] * pose[i], not pose[i] * "
+         "result[parent]",
          chain([](const bone_pose& parent, const bone_pose& local) { return local * parent; })},
-        {"no hierarchy: each bone keeps its own transform from the pose; multiply it on the left by the parent's "
+        {"no hierarchy: each bone keeps its own transform from the pose; multiply it on the left by the "
+         "parent's "
          "computed transform",
          chain([](const bone_pose&, const bone_pose& local) { return local; })},
         {"the scale is ignored when composing: bone_pose's operator* multiplies the scales too",
@@ -70,24 +72,32 @@ std::string fixed_pose_diagnosis(const std::vector<globals>& got, const std::vec
         if (largest_difference(got[k], got[0]) > tolerance) return {};
     for (std::size_t k = 0; k < poses.size(); ++k)
         if (largest_difference(got[0], chain(std::multiplies<>())(bones, poses[k])) <= tolerance)
-            return "always uses poses[" + std::to_string(k) + "]: compose the pose passed in as `pose` instead";
+            return "always uses poses[" + std::to_string(k) +
+                   "]: compose the pose passed in as `pose` instead";
     return "gives the same transforms whatever pose it is given: compose the pose passed in as `pose`";
+}
+
+std::string compose_request(const std::vector<pose>& poses) {
+    fw::byte_writer request;
+    request.u32(static_cast<std::uint32_t>(poses.size()));
+    for (const pose& p : poses) put_bone_poses(request, p);
+    return request.data();
 }
 
 } // namespace
 
-check_result check_stage1(const grading_context& context, std::vector<globals>& reference_globals) {
+std::vector<globals> reference_compositions(const grading_context& context) {
+    const std::vector<pose> poses = test_poses(context);
+    const task_reply reply = context.reference.run(task::compose, compose_request(poses));
+    if (!reply.ok) throw grader_error("the reference failed stage 1: " + reply.problem);
+    return read_globals(reply.payload, poses.size());
+}
+
+check_result check_stage1(const grading_context& context, const std::vector<globals>& reference_globals) {
     check_result result = start_check(context, "stage1", "Stage 1. Static pose");
     const std::vector<pose> poses = test_poses(context);
-    fw::byte_writer request;
-    request.u32(static_cast<std::uint32_t>(poses.size()));
-    for (const pose& p : poses) put_bone_poses(request, p);
-
-    const task_reply expected_reply = context.reference.run(task::compose, request.data());
-    if (!expected_reply.ok) throw grader_error("the reference failed stage 1: " + expected_reply.problem);
-    reference_globals = read_globals(expected_reply.payload, poses.size());
-
-    const task_reply reply = context.student.run(task::compose, request.data());
+    const std::string request = compose_request(poses);
+    const task_reply reply = context.student.run(task::compose, request);
     if (!reply.ok) return errored(result, reply);
     std::vector<globals> got;
     try {
@@ -105,7 +115,8 @@ check_result check_stage1(const grading_context& context, std::vector<globals>& 
         if (bone < 0) continue;
         if (all_identity(got)) return failed(result, verdict::not_implemented, "not implemented yet", {});
         std::vector<std::string> details;
-        const std::string which = k < 6 ? "poses[" + std::to_string(k) + "]" : "random pose " + std::to_string(k - 5);
+        const std::string which =
+            k < 6 ? "poses[" + std::to_string(k) + "]" : "random pose " + std::to_string(k - 5);
         if (got[k].size() != bones.size()) {
             return failed(result, verdict::fail,
                           "returns " + std::to_string(got[k].size()) + " transforms for " +

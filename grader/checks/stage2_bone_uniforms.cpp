@@ -1,8 +1,8 @@
 // Stage 2. Bone uniforms: find_bone_uniforms and upload_bone_uniforms on the grader's own probe
 // program, read back through the grader's own locations.
 
-#include "checks/compare.hpp"
 #include "checks/checks.hpp"
+#include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
 #include <array>
@@ -15,7 +15,7 @@ using table = std::array<int, max_bones>;
 
 struct uniform_reply {
     std::array<table, 3> student, truth; // rotation, translation, scale
-    std::vector<bone_pose> values;      // read back after the student's upload
+    std::vector<bone_pose> values;       // read back after the student's upload
 };
 
 uniform_reply read_reply(const std::string& payload) {
@@ -34,25 +34,34 @@ std::vector<bone_pose> known_transforms() {
     std::vector<bone_pose> poses;
     for (int i = 0; i < max_bones; ++i) {
         const float a = 0.1f + 0.02f * static_cast<float>(i);
-        const glm::quat q = glm::normalize(glm::quat(std::cos(a), 0.3f * std::sin(a), 0.5f * std::sin(a), 0.8f * std::sin(a)));
-        poses.push_back({q, 1.f + 0.01f * static_cast<float>(i + 1), {0.1f * static_cast<float>(i), -0.5f, 2.f + 0.03f * static_cast<float>(i)}});
+        const glm::quat q = glm::normalize(
+            glm::quat(std::cos(a), 0.3f * std::sin(a), 0.5f * std::sin(a), 0.8f * std::sin(a)));
+        poses.push_back({q,
+                         1.f + 0.01f * static_cast<float>(i + 1),
+                         {0.1f * static_cast<float>(i), -0.5f, 2.f + 0.03f * static_cast<float>(i)}});
     }
     return poses;
 }
 
-bool near(float a, float b, float tolerance) { return std::abs(a - b) <= tolerance; }
+bool near(float a, float b, float tolerance) {
+    return std::abs(a - b) <= tolerance;
+}
 
 bool same_rotation(const glm::quat& got, const glm::quat& sent, float tol) {
-    return near(got.w, sent.w, tol) && near(got.x, sent.x, tol) && near(got.y, sent.y, tol) && near(got.z, sent.z, tol);
+    return near(got.w, sent.w, tol) && near(got.x, sent.x, tol) && near(got.y, sent.y, tol) &&
+           near(got.z, sent.z, tol);
 }
 
 // The rotation read back holds (x, y, z, w) in the (w, x, y, z) slots.
 bool xyzw_order(const glm::quat& got, const glm::quat& sent, float tol) {
-    return near(got.w, sent.x, tol) && near(got.x, sent.y, tol) && near(got.y, sent.z, tol) && near(got.z, sent.w, tol);
+    return near(got.w, sent.x, tol) && near(got.x, sent.y, tol) && near(got.y, sent.z, tol) &&
+           near(got.z, sent.w, tol);
 }
 
 // What the runner puts in every uniform before the student's upload (runner/bone_uniforms.hpp).
-bool untouched(const glm::quat& q) { return q.w == -7.f && q.x == -7.f; }
+bool untouched(const glm::quat& q) {
+    return q.w == -7.f && q.x == -7.f;
+}
 
 } // namespace
 
@@ -84,11 +93,12 @@ check_result check_stage2(const grading_context& context) {
     for (int a = 0; a < 3; ++a)
         for (int i = 0; i < max_bones; ++i) {
             if (r.student[a][i] == r.truth[a][i]) continue;
-            std::string diagnosis = std::string("wrong location for ") + names[a] + "[" + std::to_string(i) + "]";
+            std::string diagnosis =
+                std::string("wrong location for ") + names[a] + "[" + std::to_string(i) + "]";
             for (int b = 0; b < 3; ++b)
                 if (b != a && r.student[a][i] == r.truth[b][i] && r.student[a][i] != -1)
-                    diagnosis = std::string("arrays swapped: the location of ") + names[b] + "[" + std::to_string(i) +
-                                "] is stored as " + names[a];
+                    diagnosis = std::string("arrays swapped: the location of ") + names[b] + "[" +
+                                std::to_string(i) + "] is stored as " + names[a];
             if (r.student[a][i] == -1)
                 diagnosis = std::string("no location for ") + names[a] + "[" + std::to_string(i) +
                             "]: the name must be exactly \"" + names[a] + "[" + std::to_string(i) + "]\"";
@@ -104,7 +114,8 @@ check_result check_stage2(const grading_context& context) {
         const bool translation_ok = glm::length(got.translation - want.translation) <= tol;
         const bool scale_ok = near(got.scale, want.scale, tol);
         if (rotation_ok && translation_ok && scale_ok) continue;
-        std::vector<std::string> details{"first wrong: bone " + std::to_string(i) + " of " + std::to_string(max_bones) + " sent",
+        std::vector<std::string> details{"first wrong: bone " + std::to_string(i) + " of " +
+                                             std::to_string(max_bones) + " sent",
                                          "expected " + describe(want), "got      " + describe(got)};
         std::string diagnosis = "the values read back differ from the transforms uploaded";
         if (untouched(got.rotation) && got.scale == -7.f && i > 0)
@@ -113,11 +124,13 @@ check_result check_stage2(const grading_context& context) {
         else if (untouched(got.rotation) && got.scale == -7.f)
             diagnosis = "nothing uploaded: call glUniform4f/3f/1f with the locations found";
         else if (!rotation_ok && xyzw_order(got.rotation, want.rotation, tol))
-            diagnosis = "quaternion sent as (x, y, z, w): the shader expects (w, x, y, z), so pass q.w, q.x, q.y, q.z";
+            diagnosis = "quaternion sent as (x, y, z, w): the shader expects (w, x, y, z), so pass q.w, q.x, "
+                        "q.y, q.z";
         else if (rotation_ok && translation_ok && got.scale == -7.f)
             diagnosis = "scale missing: bone_scale is never uploaded";
         else if (got.translation == glm::vec3(-7.f) && got.scale == -7.f)
-            diagnosis = "arrays swapped or missing: neither bone_translation nor bone_scale holds what was uploaded";
+            diagnosis =
+                "arrays swapped or missing: neither bone_translation nor bone_scale holds what was uploaded";
         else if (!translation_ok && rotation_ok && scale_ok)
             diagnosis = "the translation is wrong: bone_translation[i] gets the translation of bone i";
         return failed(result, verdict::fail, diagnosis, details);

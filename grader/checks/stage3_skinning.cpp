@@ -1,8 +1,8 @@
 // Stage 3. Skinning in the shader: the student's skinning.vert on every vertex of the model,
 // captured by transform feedback, with the reference's bone transforms uploaded by the grader.
 
-#include "checks/compare.hpp"
 #include "checks/checks.hpp"
+#include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -20,7 +20,8 @@ using frame = std::vector<skinned>;
 
 // Not the app's matrix alone: a translation and a turn that no skinning mistake can hide behind.
 glm::mat4 test_model_matrix() {
-    return glm::rotate(glm::translate(glm::mat4(1.f), {0.3f, -0.2f, 0.5f}), glm::radians(-90.f), glm::vec3(1, 0, 0));
+    return glm::rotate(glm::translate(glm::mat4(1.f), {0.3f, -0.2f, 0.5f}), glm::radians(-90.f),
+                       glm::vec3(1, 0, 0));
 }
 
 std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std::size_t vertices) {
@@ -35,17 +36,19 @@ std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std
 
 // How the shader's two bones are combined; the known mistakes change one piece of it.
 struct skinning_rule {
-    bool translate_normals = false, apply_model = true, model_first = false, one_bone = false, equal_weights = false,
-         ignore_scale = false;
+    bool translate_normals = false, apply_model = true, model_first = false, one_bone = false,
+         equal_weights = false, ignore_scale = false;
 };
 
-frame skin_on_cpu(const model& m, const std::vector<bone_pose>& bones, const glm::mat4& model_matrix, skinning_rule rule) {
+frame skin_on_cpu(const model& m, const std::vector<bone_pose>& bones, const glm::mat4& model_matrix,
+                  skinning_rule rule) {
     frame f(m.skin.vertices.size());
     const glm::mat4 applied = rule.apply_model ? model_matrix : glm::mat4(1.f);
     for (std::size_t i = 0; i < f.size(); ++i) {
         const vertex& v = m.skin.vertices[i];
         glm::vec3 p(0.f), n(0.f);
-        const glm::vec3 rest = rule.model_first ? glm::vec3(model_matrix * glm::vec4(v.position, 1.f)) : v.position;
+        const glm::vec3 rest =
+            rule.model_first ? glm::vec3(model_matrix * glm::vec4(v.position, 1.f)) : v.position;
         float w[2] = {v.bone_weight[0] / 255.f, v.bone_weight[1] / 255.f};
         if (rule.one_bone) w[0] = 1.f, w[1] = 0.f;
         if (rule.equal_weights) w[0] = w[1] = 0.5f;
@@ -90,7 +93,8 @@ const std::vector<mistake> known_mistakes{
 
 } // namespace
 
-check_result check_stage3(const grading_context& context, const std::vector<std::vector<bone_pose>>& reference_globals) {
+check_result check_stage3(const grading_context& context,
+                          const std::vector<std::vector<bone_pose>>& reference_globals) {
     check_result result = start_check(context, "stage3", "Stage 3. Skinning in the shader");
     const glm::mat4 model_matrix = test_model_matrix();
     fw::byte_writer request;
@@ -101,7 +105,8 @@ check_result check_stage3(const grading_context& context, const std::vector<std:
     const std::size_t vertices = context.human.skin.vertices.size();
     const task_reply expected_reply = context.reference.run(task::skinning, request.data());
     if (!expected_reply.ok) throw grader_error("the reference failed stage 3: " + expected_reply.problem);
-    const std::vector<frame> expected = read_frames(expected_reply.payload, reference_globals.size(), vertices);
+    const std::vector<frame> expected =
+        read_frames(expected_reply.payload, reference_globals.size(), vertices);
 
     const task_reply reply = context.student_shader.run(task::skinning, request.data());
     if (!reply.ok) {
@@ -128,36 +133,45 @@ check_result check_stage3(const grading_context& context, const std::vector<std:
         return errored(result, bad);
     }
 
-    const float pos_tol = context.config.tolerance.vertex_position, normal_tol = context.config.tolerance.vertex_normal;
+    const float pos_tol = context.config.tolerance.vertex_position,
+                normal_tol = context.config.tolerance.vertex_normal;
     for (std::size_t k = 0; k < expected.size(); ++k) {
         const int v = first_wrong(expected[k], got[k], pos_tol, normal_tol);
         if (v < 0) continue;
         // The skeleton's shader passes the rest pose through `model`: the identity transforms' output.
         const frame rest = skin_on_cpu(context.human, std::vector<bone_pose>(max_bones), model_matrix, {});
         bool unskinned = true;
-        for (std::size_t j = 0; j < got.size() && unskinned; ++j) unskinned = first_wrong(rest, got[j], pos_tol, normal_tol) < 0;
-        if (unskinned) return failed(result, verdict::not_implemented, "not implemented yet: the vertices stay in the rest pose", {});
+        for (std::size_t j = 0; j < got.size() && unskinned; ++j)
+            unskinned = first_wrong(rest, got[j], pos_tol, normal_tol) < 0;
+        if (unskinned)
+            return failed(result, verdict::not_implemented,
+                          "not implemented yet: the vertices stay in the rest pose", {});
 
         std::string diagnosis = "the skinned vertices differ from the reference's";
         for (const mistake& m : known_mistakes) {
             bool matches = true;
             for (std::size_t j = 0; j < got.size() && matches; ++j)
-                matches = first_wrong(skin_on_cpu(context.human, reference_globals[j], model_matrix, m.rule), got[j],
-                                      10 * pos_tol, 10 * normal_tol) < 0;
+                matches = first_wrong(skin_on_cpu(context.human, reference_globals[j], model_matrix, m.rule),
+                                      got[j], 10 * pos_tol, 10 * normal_tol) < 0;
             if (matches) {
                 diagnosis = m.diagnosis;
                 break;
             }
         }
         const vertex& input = context.human.skin.vertices[v];
-        const std::string which = k < 6 ? "poses[" + std::to_string(k) + "]" : "random pose " + std::to_string(k - 5);
-        return failed(result, verdict::fail, diagnosis,
-                      {"first wrong: vertex " + std::to_string(v) + " (bones " + std::to_string(input.bone_id[0]) + ", " +
-                           std::to_string(input.bone_id[1]) + ", weights " + std::to_string(input.bone_weight[0]) + "/255, " +
-                           std::to_string(input.bone_weight[1]) + "/255) in " + which,
-                       "expected position " + describe(expected[k][v].position) + ", normal " + describe(expected[k][v].normal),
-                       "got      position " + describe(got[k][v].position) + ", normal " + describe(got[k][v].normal),
-                       "tolerance: " + number(pos_tol) + " for positions, " + number(normal_tol) + " for unit normals"});
+        const std::string which =
+            k < 6 ? "poses[" + std::to_string(k) + "]" : "random pose " + std::to_string(k - 5);
+        return failed(
+            result, verdict::fail, diagnosis,
+            {"first wrong: vertex " + std::to_string(v) + " (bones " + std::to_string(input.bone_id[0]) +
+                 ", " + std::to_string(input.bone_id[1]) + ", weights " +
+                 std::to_string(input.bone_weight[0]) + "/255, " + std::to_string(input.bone_weight[1]) +
+                 "/255) in " + which,
+             "expected position " + describe(expected[k][v].position) + ", normal " +
+                 describe(expected[k][v].normal),
+             "got      position " + describe(got[k][v].position) + ", normal " + describe(got[k][v].normal),
+             "tolerance: " + number(pos_tol) + " for positions, " + number(normal_tol) +
+                 " for unit normals"});
     }
     return passed(result);
 }

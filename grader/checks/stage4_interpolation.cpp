@@ -1,8 +1,8 @@
 // Stage 4. Interpolation: choose_poses at the set times, then interpolate on single bones.
 // Half the points each.
 
-#include "checks/compare.hpp"
 #include "checks/checks.hpp"
+#include "checks/compare.hpp"
 #include "runner/wire.hpp"
 #include "stages.hpp" // the types only: the student's functions run in the child
 
@@ -31,13 +31,14 @@ std::string choice_diagnosis(const pose_blend& want, const pose_blend& got, floa
     const bool t_ok = std::abs(want.t - got.t) <= tol;
     if (got.current == want.current && got.next == want.next && t_ok) return {};
     if (got.current >= pose_count || got.next >= pose_count || got.current < 0 || got.next < 0)
-        return "no wrap-around after the last pose: at time " + number(time) + " the poses must be taken modulo " +
-               std::to_string(pose_count);
+        return "no wrap-around after the last pose: at time " + number(time) +
+               " the poses must be taken modulo " + std::to_string(pose_count);
     if (got.current == want.current && got.next == want.next && std::abs(want.t - (1.f - got.t)) <= tol)
         return "the parameter is reversed: t should grow from 0 at the current pose to 1 at the next";
     if (got.current == want.current && got.next != want.next && t_ok)
         return "the next pose is wrong: next = (current + 1), wrapping to 0 after the last pose";
-    if (got.current == 0 && got.next == 0) return "always pose 0: compute the current pose from the time, e.g. floor(time)";
+    if (got.current == 0 && got.next == 0)
+        return "always pose 0: compute the current pose from the time, e.g. floor(time)";
     return "the pose or parameter chosen differs from the reference's";
 }
 
@@ -46,7 +47,9 @@ struct interpolation_case {
     float t;
 };
 
-glm::quat turn(float degrees, glm::vec3 axis) { return glm::angleAxis(glm::radians(degrees), glm::normalize(axis)); }
+glm::quat turn(float degrees, glm::vec3 axis) {
+    return glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
+}
 
 // Pairs that tell slerp from lerp and nlerp (120 degrees apart), the short way from the long one
 // (a negative dot product), plus every bone of each consecutive pair of the model's poses.
@@ -74,23 +77,34 @@ struct mistake {
 
 const std::vector<mistake> known_mistakes{
     {"rotations lerped without normalising: use glm::slerp (a lerped quaternion is not a rotation)",
-     [](const interpolation_case& c) { return with_rotation(c, c.a.rotation * (1 - c.t) + c.b.rotation * c.t); }},
+     [](const interpolation_case& c) {
+         return with_rotation(c, c.a.rotation * (1 - c.t) + c.b.rotation * c.t);
+     }},
     {"rotations lerped and normalised (nlerp): close, but not constant speed; use glm::slerp",
      [](const interpolation_case& c) {
          const glm::quat b = glm::dot(c.a.rotation, c.b.rotation) < 0 ? -c.b.rotation : c.b.rotation;
          return with_rotation(c, glm::normalize(c.a.rotation * (1 - c.t) + b * c.t));
      }},
     {"rotations lerped and normalised (nlerp), without the shortest path either; use glm::slerp",
-     [](const interpolation_case& c) { return with_rotation(c, glm::normalize(c.a.rotation * (1 - c.t) + c.b.rotation * c.t)); }},
-    {"the shortest path is not taken: when dot(a, b) < 0, negate one quaternion before slerping (glm::slerp does)",
      [](const interpolation_case& c) {
-         const float cos_angle = std::clamp(glm::dot(c.a.rotation, c.b.rotation), -1.f, 1.f), angle = std::acos(cos_angle);
+         return with_rotation(c, glm::normalize(c.a.rotation * (1 - c.t) + c.b.rotation * c.t));
+     }},
+    {"the shortest path is not taken: when dot(a, b) < 0, negate one quaternion before slerping (glm::slerp "
+     "does)",
+     [](const interpolation_case& c) {
+         const float cos_angle = std::clamp(glm::dot(c.a.rotation, c.b.rotation), -1.f, 1.f),
+                     angle = std::acos(cos_angle);
          if (std::sin(angle) < 1e-4f) return with_rotation(c, c.a.rotation);
-         const glm::quat q = (std::sin((1 - c.t) * angle) * c.a.rotation + std::sin(c.t * angle) * c.b.rotation) / std::sin(angle);
+         const glm::quat q =
+             (std::sin((1 - c.t) * angle) * c.a.rotation + std::sin(c.t * angle) * c.b.rotation) /
+             std::sin(angle);
          return with_rotation(c, q);
      }},
     {"the parameter is reversed: t = 0 must give the first transform, t = 1 the second",
-     [](const interpolation_case& c) { return bone_pose{glm::slerp(c.b.rotation, c.a.rotation, c.t), glm::mix(c.b.scale, c.a.scale, c.t), glm::mix(c.b.translation, c.a.translation, c.t)}; }},
+     [](const interpolation_case& c) {
+         return bone_pose{glm::slerp(c.b.rotation, c.a.rotation, c.t), glm::mix(c.b.scale, c.a.scale, c.t),
+                          glm::mix(c.b.translation, c.a.translation, c.t)};
+     }},
     {"always one pose: interpolate returns its first transform; blend the two with slerp and mix",
      [](const interpolation_case& c) { return c.a; }},
     {"always one pose: interpolate returns its second transform; blend the two with slerp and mix",
@@ -115,7 +129,9 @@ check_result check_stage4(const grading_context& context) {
     const std::vector<interpolation_case> cases = interpolation_cases(context.human);
     fw::byte_writer interpolate_request;
     interpolate_request.u32(static_cast<std::uint32_t>(cases.size()));
-    for (const auto& c : cases) put_bone_pose(interpolate_request, c.a), put_bone_pose(interpolate_request, c.b), interpolate_request.f32(c.t);
+    for (const auto& c : cases)
+        put_bone_pose(interpolate_request, c.a), put_bone_pose(interpolate_request, c.b),
+            interpolate_request.f32(c.t);
 
     const task_reply want_choice = context.reference.run(task::choose, choose_request.data());
     const task_reply want_interp = context.reference.run(task::interpolate, interpolate_request.data());
@@ -145,8 +161,10 @@ check_result check_stage4(const grading_context& context) {
 
     bool stub_choice = true, stub_interp = true;
     for (const pose_blend& b : blends) stub_choice &= b.current == 0 && b.next == 0 && b.t == 0.f;
-    for (std::size_t i = 0; i < cases.size(); ++i) stub_interp &= matrix_difference(poses[i], cases[i].a) == 0.f;
-    if (stub_choice && stub_interp) return failed(result, verdict::not_implemented, "not implemented yet", {});
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        stub_interp &= matrix_difference(poses[i], cases[i].a) == 0.f;
+    if (stub_choice && stub_interp)
+        return failed(result, verdict::not_implemented, "not implemented yet", {});
 
     const float tol = context.config.tolerance.parameter;
     std::string choice_problem;
@@ -154,7 +172,8 @@ check_result check_stage4(const grading_context& context) {
     for (std::size_t i = 0; i < times.size() && choice_problem.empty(); ++i) {
         choice_problem = choice_diagnosis(expected_blends[i], blends[i], times[i], tol);
         if (!choice_problem.empty())
-            details = {"choose_poses, first wrong at time " + number(times[i]) + " (" + std::to_string(pose_count) + " poses)",
+            details = {"choose_poses, first wrong at time " + number(times[i]) + " (" +
+                           std::to_string(pose_count) + " poses)",
                        "expected " + describe(expected_blends[i]), "got      " + describe(blends[i])};
     }
 
@@ -172,14 +191,14 @@ check_result check_stage4(const grading_context& context) {
                 break;
             }
         }
-        details.push_back("interpolate, first wrong: from " + describe(cases[i].a) + " to " + describe(cases[i].b) +
-                          " at t = " + number(cases[i].t));
+        details.push_back("interpolate, first wrong: from " + describe(cases[i].a) + " to " +
+                          describe(cases[i].b) + " at t = " + number(cases[i].t));
         details.push_back("expected " + describe(expected_poses[i]));
         details.push_back("got      " + describe(poses[i]));
     }
     if (choice_problem.empty() && interp_problem.empty()) return passed(result);
     const double earned = (choice_problem.empty() ? 0.5 : 0.0) + (interp_problem.empty() ? 0.5 : 0.0);
-    std::string diagnosis = choice_problem.empty() ? interp_problem
+    std::string diagnosis = choice_problem.empty()   ? interp_problem
                             : interp_problem.empty() ? choice_problem
                                                      : choice_problem + "; and " + interp_problem;
     failed(result, verdict::fail, diagnosis, details);

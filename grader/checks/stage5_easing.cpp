@@ -1,7 +1,7 @@
 // Stage 5. Easing: ease sampled over [0, 1], and at the parameters the set times give.
 
-#include "checks/compare.hpp"
 #include "checks/checks.hpp"
+#include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
 #include <cmath>
@@ -25,7 +25,8 @@ check_result check_stage5(const grading_context& context) {
     std::vector<float> expected, actual;
     try {
         wire_reader e(want.payload), a(got.payload);
-        for (std::size_t i = 0; i < samples.size(); ++i) expected.push_back(e.f32()), actual.push_back(a.f32());
+        for (std::size_t i = 0; i < samples.size(); ++i)
+            expected.push_back(e.f32()), actual.push_back(a.f32());
         a.expect_end();
     } catch (const wire_error& e) {
         task_reply bad = got;
@@ -43,7 +44,9 @@ check_result check_stage5(const grading_context& context) {
         matches &= ok;
     }
     if (matches) return passed(result);
-    if (identity) return failed(result, verdict::not_implemented, "not implemented yet: no easing, ease(t) returns t", {});
+    if (identity)
+        return failed(result, verdict::not_implemented, "not implemented yet: no easing, ease(t) returns t",
+                      {});
 
     std::string diagnosis = "a different easing: expected 3t^2 - 2t^3 (smoothstep)";
     if (std::abs(actual[0]) > tol || std::abs(actual[20] - 1.f) > tol)

@@ -14,7 +14,7 @@ using json = nlohmann::json;
 
 // Reads the JSON fields a section knows, and says which key was wrong, and where.
 class section {
-public:
+  public:
     section(const json& object, std::string where) : object_(object), where_(std::move(where)) {
         if (!object_.is_object()) throw grader_error(where_ + ": expected an object");
     }
@@ -43,14 +43,15 @@ public:
                 throw grader_error(where_ + ": unknown key '" + key + "'");
     }
 
-private:
+  private:
     json object_; // a copy: small, and a missing section is a temporary
     std::string where_;
     std::vector<std::string> known_;
 };
 
 void read_limits(section s, process_limits& l) {
-    double memory_mib = static_cast<double>(l.memory_bytes >> 20), file_mib = static_cast<double>(l.file_bytes >> 20),
+    double memory_mib = static_cast<double>(l.memory_bytes >> 20),
+           file_mib = static_cast<double>(l.file_bytes >> 20),
            output_kib = static_cast<double>(l.output_bytes >> 10);
     s.read("wall_seconds", l.wall_seconds);
     s.read("cpu_seconds", l.cpu_seconds);
@@ -103,7 +104,8 @@ grader_config load_config(const std::filesystem::path& file) {
     root.finish();
     if (c.image_width < 16 || c.image_height < 16 || c.image_width > 4096 || c.image_height > 4096)
         throw grader_error(file.string() + ": image_width and image_height must be within 16..4096");
-    if (c.random_poses < 0 || c.random_poses > 1000) throw grader_error(file.string() + ": random_poses within 0..1000");
+    if (c.random_poses < 0 || c.random_poses > 1000)
+        throw grader_error(file.string() + ": random_poses within 0..1000");
     return c;
 }
 

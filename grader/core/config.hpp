@@ -32,11 +32,11 @@ struct grader_config {
     // to the first, and a time many loops later.
     std::vector<float> times{0.f, 0.35f, 1.f, 2.5f, 3.75f, 5.f, 5.6f, 6.f, 13.25f, 1000.4f};
     std::vector<float> image_times{0.3f, 1.65f, 3.5f, 5.5f};
-    int random_poses = 6;       // stage 1 and 3: random poses besides the six of the model
-    std::uint32_t seed = 2021;  // for the random poses: the same every run
+    int random_poses = 6;      // stage 1 and 3: random poses besides the six of the model
+    std::uint32_t seed = 2021; // for the random poses: the same every run
     int image_width = 192, image_height = 192;
     tolerances tolerance;
-    process_limits stage_limits;   // each stage's child process
+    process_limits stage_limits; // each stage's child process
     process_limits compile_limits{60.0, 60, 2048u << 20, 256, 256u << 20, 256u << 10, 0};
 };
 

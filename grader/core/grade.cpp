@@ -1,19 +1,24 @@
 #include "core/grade.hpp"
 
 #include "checks/checks.hpp"
+#include "core/fingerprint.hpp"
 #include "model/load_model.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <thread>
 
 namespace grader {
 namespace {
 
 // When the C++ source does not compile, stages 1, 2, 4, 5 and the images cannot run; stage 3
 // (the shader alone) still can.
-check_result not_compiled(const grading_context& context, const char* id, const char* title, const stages_build& build) {
+check_result not_compiled(const grading_context& context, const char* id, const char* title,
+                          const stages_build& build) {
     check_result r = start_check(context, id, title);
     r.outcome = verdict::error;
     r.diagnosis = "stages.cpp does not compile";
@@ -39,6 +44,42 @@ struct timed {
     }
 };
 
+// Everything a reference reply depends on besides the request: a change to any of these makes
+// the cached replies of the reference unreachable.
+std::string reference_salt(const grade_request& request) {
+    fingerprint f;
+    f.add_file(request.recipe.runner).add_file(request.recipe.reference_library_dir / "libstages.so");
+    for (const char* file : {"reference/skinning.vert", "shaders/shading.frag", "shaders/lines.vert",
+                             "shaders/lines.frag", "grader/shaders/uniform_probe.vert"})
+        f.add_file(request.recipe.source_dir / file);
+    for (const auto& entry : std::filesystem::directory_iterator(request.model_dir)) f.add_file(entry.path());
+    return f.hex();
+}
+
+// Runs the checks side by side, at most as many at once as there are cores: each mostly waits
+// for its child process.
+std::vector<check_result> run_checks(std::vector<std::function<check_result()>> checks) {
+    const unsigned width = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<check_result> results(checks.size());
+    std::vector<std::exception_ptr> errors(checks.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i; (i = next++) < checks.size();) {
+            try {
+                results[i] = checks[i]();
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (unsigned k = 0; k < std::min<std::size_t>(width, checks.size()); ++k) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    for (const auto& e : errors)
+        if (e) std::rethrow_exception(e);
+    return results;
+}
+
 } // namespace
 
 grade_report grade(const grade_request& request) {
@@ -52,50 +93,54 @@ grade_report grade(const grade_request& request) {
     }();
     const grader_config& config = request.config;
     process_limits stage_limits = config.stage_limits;
-    if (request.recipe.sanitized) stage_limits.memory_bytes = 0; // sanitizers reserve terabytes of address space
     process_limits compile_limits = config.compile_limits;
-    if (request.recipe.sanitized) compile_limits.memory_bytes = 0;
+    if (request.recipe.sanitized)
+        stage_limits.memory_bytes = compile_limits.memory_bytes = 0; // sanitizers reserve terabytes
 
-    const stages_build build = build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, compile_limits);
+    const stages_build build =
+        build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, compile_limits);
     const std::filesystem::path work = request.out_dir / "work";
     const std::filesystem::path reference_shader = request.recipe.source_dir / "reference/skinning.vert";
-    const task_runner reference(request.recipe, request.recipe.reference_library_dir, reference_shader,
-                                request.model_dir, work / "reference", stage_limits);
-    const task_runner student(request.recipe, build.library_dir, request.work.vertex_shader, request.model_dir,
-                              work / "student", stage_limits);
-    const task_runner student_shader(request.recipe, request.recipe.reference_library_dir, request.work.vertex_shader,
-                                     request.model_dir, work / "student-shader", stage_limits);
+    task_runner reference(request.recipe, request.recipe.reference_library_dir, reference_shader,
+                          request.model_dir, work / "reference", stage_limits);
+    reference.cache_replies(request.cache_dir / "reference-replies", reference_salt(request));
+    const task_runner student(request.recipe, build.library_dir, request.work.vertex_shader,
+                              request.model_dir, work / "student", stage_limits);
+    const task_runner student_shader(request.recipe, request.recipe.reference_library_dir,
+                                     request.work.vertex_shader, request.model_dir, work / "student-shader",
+                                     stage_limits);
     const grading_context context{config, human, student, reference, student_shader, request.out_dir};
+    const auto reference_globals = reference_compositions(context);
+
+    using check = std::function<check_result()>;
+    auto compiled = [&](check run, const char* id, const char* title) -> check {
+        if (build.ok) return run;
+        return [&, id, title] { return not_compiled(context, id, title, build); };
+    };
+    std::vector<check_result> checks = run_checks({
+        compiled([&] { return check_stage1(context, reference_globals); }, "stage1", "Stage 1. Static pose"),
+        compiled([&] { return check_stage2(context); }, "stage2", "Stage 2. Bone uniforms"),
+        [&] {
+            return check_stage3(context, reference_globals);
+        }, // the shader alone: graded whatever the C++ does
+        compiled([&] { return check_stage4(context); }, "stage4", "Stage 4. Interpolation between the poses"),
+        compiled([&] { return check_stage5(context); }, "stage5", "Stage 5. Easing"),
+        compiled([&] { return check_images(context); }, "images", "Images: the whole animation"),
+    });
+
+    // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
+    check_result& images = checks.back();
+    const bool nothing_done = std::all_of(checks.begin(), checks.end() - 1, [](const check_result& c) {
+        return c.outcome == verdict::not_implemented;
+    });
+    if (nothing_done && images.outcome == verdict::fail)
+        images.outcome = verdict::not_implemented, images.diagnosis = "not implemented yet",
+        images.details.clear();
 
     grade_report report;
     report.submission = request.work.folder.string();
     report.ignored_files = request.work.ignored_files;
-    std::vector<std::vector<bone_pose>> reference_globals;
-    if (build.ok) {
-        report.checks.push_back(check_stage1(context, reference_globals));
-        report.checks.push_back(check_stage2(context));
-    } else {
-        // Stage 3 still needs the reference's compositions: they come from the same run.
-        check_stage1(grading_context{config, human, reference, reference, reference, request.out_dir}, reference_globals);
-        report.checks.push_back(not_compiled(context, "stage1", "Stage 1. Static pose", build));
-        report.checks.push_back(not_compiled(context, "stage2", "Stage 2. Bone uniforms", build));
-    }
-    report.checks.push_back(check_stage3(context, reference_globals));
-    if (build.ok) {
-        report.checks.push_back(check_stage4(context));
-        report.checks.push_back(check_stage5(context));
-        check_result images = check_images(context);
-        // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
-        const bool nothing_done = std::all_of(report.checks.begin(), report.checks.end(),
-                                              [](const check_result& c) { return c.outcome == verdict::not_implemented; });
-        if (nothing_done && images.outcome == verdict::fail)
-            images.outcome = verdict::not_implemented, images.diagnosis = "not implemented yet", images.details.clear();
-        report.checks.push_back(images);
-    } else {
-        report.checks.push_back(not_compiled(context, "stage4", "Stage 4. Interpolation between the poses", build));
-        report.checks.push_back(not_compiled(context, "stage5", "Stage 5. Easing", build));
-        report.checks.push_back(not_compiled(context, "images", "Images: the whole animation", build));
-    }
+    report.checks = std::move(checks);
     return report;
 }
 

@@ -17,17 +17,17 @@ enum class verdict {
 const char* to_string(verdict v);
 
 struct check_result {
-    std::string id;        // "stage1", ..., "stage5", "images": stable, for machines
-    std::string title;     // "Stage 1. Static pose": the slides' words, for people
-    double points = 0.0;   // earned
+    std::string id;      // "stage1", ..., "stage5", "images": stable, for machines
+    std::string title;   // "Stage 1. Static pose": the slides' words, for people
+    double points = 0.0; // earned
     double max_points = 0.0;
     verdict outcome = verdict::error;
-    std::string diagnosis; // one line in the student's terms
+    std::string diagnosis;            // one line in the student's terms
     std::vector<std::string> details; // where it first goes wrong: expected and got
 };
 
 struct grade_report {
-    std::string submission;             // the folder graded, as given
+    std::string submission; // the folder graded, as given
     std::vector<check_result> checks;
     std::vector<std::string> ignored_files; // files in the submission folder that were not used
     double points() const;

@@ -1,13 +1,15 @@
 #include "core/task_runner.hpp"
 
+#include "core/fingerprint.hpp"
 #include "runner/wire.hpp"
+
+#include <fstream>
+#include <iterator>
 
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace grader {
 
@@ -21,15 +23,24 @@ task_runner::task_runner(const build_recipe& recipe, std::filesystem::path libra
 
 std::string describe_signal(int signal) {
     switch (signal) {
-    case SIGSEGV: return "crashed with a segmentation fault (SIGSEGV): a bad pointer or index, or a stack overflow";
-    case SIGABRT: return "aborted (SIGABRT): abort(), std::terminate, a failed assert or an uncaught exception";
-    case SIGFPE: return "crashed with an arithmetic error (SIGFPE), such as an integer division by zero";
-    case SIGBUS: return "crashed with a bus error (SIGBUS)";
-    case SIGILL: return "crashed on an illegal instruction (SIGILL)";
-    case SIGXCPU: return "killed: CPU time limit";
-    case SIGXFSZ: return "killed: file size limit";
-    case SIGKILL: return "killed (SIGKILL)";
-    default: return std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
+    case SIGSEGV:
+        return "crashed with a segmentation fault (SIGSEGV): a bad pointer or index, or a stack overflow";
+    case SIGABRT:
+        return "aborted (SIGABRT): abort(), std::terminate, a failed assert or an uncaught exception";
+    case SIGFPE:
+        return "crashed with an arithmetic error (SIGFPE), such as an integer division by zero";
+    case SIGBUS:
+        return "crashed with a bus error (SIGBUS)";
+    case SIGILL:
+        return "crashed on an illegal instruction (SIGILL)";
+    case SIGXCPU:
+        return "killed: CPU time limit";
+    case SIGXFSZ:
+        return "killed: file size limit";
+    case SIGKILL:
+        return "killed (SIGKILL)";
+    default:
+        return std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
     }
 }
 
@@ -41,20 +52,6 @@ std::string library_path(const std::filesystem::path& dir) {
     return dir.string() + (existing && *existing ? ":" + std::string(existing) : "");
 }
 
-// The child inherits the grader's environment, with the library path put in front.
-struct scoped_library_path {
-    std::string saved;
-    bool had = false;
-    explicit scoped_library_path(const std::string& value) {
-        if (const char* old = std::getenv("LD_LIBRARY_PATH")) had = true, saved = old;
-        setenv("LD_LIBRARY_PATH", value.c_str(), 1);
-    }
-    ~scoped_library_path() {
-        if (had) setenv("LD_LIBRARY_PATH", saved.c_str(), 1);
-        else unsetenv("LD_LIBRARY_PATH");
-    }
-};
-
 std::string seconds_text(double s) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", s);
@@ -63,19 +60,47 @@ std::string seconds_text(double s) {
 
 } // namespace
 
+void task_runner::cache_replies(std::filesystem::path dir, std::string salt) {
+    cache_dir_ = std::move(dir);
+    cache_salt_ = std::move(salt);
+    std::filesystem::create_directories(cache_dir_);
+}
+
 task_reply task_runner::run(task t, const std::string& request) const {
-    const std::vector<std::string> argv{recipe_.runner.string(), std::to_string(static_cast<unsigned>(t)),
-                                        model_dir_.string(), vertex_shader_.string(), recipe_.source_dir.string()};
-    child_outcome outcome;
-    {
-        const scoped_library_path path(library_path(library_dir_));
-        // Missing functions show at start-up, not halfway through a stage.
-        setenv("LD_BIND_NOW", "1", 1);
-        outcome = run_child(argv, request, work_dir_, limits_);
-        unsetenv("LD_BIND_NOW");
+    if (cache_dir_.empty()) return run_child_task(t, request);
+    const std::filesystem::path entry =
+        cache_dir_ /
+        (fingerprint().add(cache_salt_).add(std::to_string(static_cast<unsigned>(t))).add(request).hex() +
+         ".reply");
+    if (std::ifstream in{entry, std::ios::binary}) {
+        task_reply cached;
+        cached.ok = true;
+        cached.status = reply_status::ok;
+        cached.payload.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        return cached;
     }
+    task_reply reply = run_child_task(t, request);
+    if (reply.ok) {
+        // Written aside, then renamed: a reader never sees half a reply.
+        const std::filesystem::path partial = entry.string() + "." + std::to_string(::getpid()) + ".partial";
+        std::ofstream(partial, std::ios::binary) << reply.payload;
+        std::error_code ignored;
+        std::filesystem::rename(partial, entry, ignored);
+    }
+    return reply;
+}
+
+task_reply task_runner::run_child_task(task t, const std::string& request) const {
+    const std::vector<std::string> argv{recipe_.runner.string(), std::to_string(static_cast<unsigned>(t)),
+                                        model_dir_.string(), vertex_shader_.string(),
+                                        recipe_.source_dir.string()};
+    // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
+    const child_outcome outcome =
+        run_child(argv, request, work_dir_, limits_,
+                  {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1"});
     if (std::getenv("GRADER_TIMING"))
-        std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t), library_dir_.filename().c_str(), outcome.seconds);
+        std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t),
+                     library_dir_.filename().c_str(), outcome.seconds);
     task_reply reply;
     reply.output = outcome.output;
     if (!outcome.started) {
@@ -92,14 +117,16 @@ task_reply task_runner::run(task t, const std::string& request) const {
     }
     if (outcome.signal != 0) {
         const bool memory = outcome.output.find("std::bad_alloc") != std::string::npos;
-        reply.problem = memory ? "ran out of memory (limit " + std::to_string(limits_.memory_bytes >> 20) + " MiB)"
-                               : describe_signal(outcome.signal);
+        reply.problem =
+            memory ? "ran out of memory (limit " + std::to_string(limits_.memory_bytes >> 20) + " MiB)"
+                   : describe_signal(outcome.signal);
         return reply;
     }
     const std::string undefined = "undefined symbol: ";
     if (const auto at = outcome.output.find(undefined); at != std::string::npos) {
         const auto end = outcome.output.find_first_of("\n(", at);
-        reply.problem = "a function is missing: " + outcome.output.substr(at + undefined.size(), end - at - undefined.size());
+        reply.problem = "a function is missing: " +
+                        outcome.output.substr(at + undefined.size(), end - at - undefined.size());
         return reply;
     }
     try {

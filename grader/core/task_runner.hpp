@@ -22,17 +22,25 @@ struct task_reply {
 };
 
 class task_runner {
-public:
+  public:
     // `library_dir` holds the libstages.so to run; `vertex_shader` is the skinning shader to use.
-    task_runner(const build_recipe& recipe, std::filesystem::path library_dir, std::filesystem::path vertex_shader,
-                std::filesystem::path model_dir, std::filesystem::path work_dir, process_limits limits);
+    task_runner(const build_recipe& recipe, std::filesystem::path library_dir,
+                std::filesystem::path vertex_shader, std::filesystem::path model_dir,
+                std::filesystem::path work_dir, process_limits limits);
 
     task_reply run(task t, const std::string& request) const;
 
-private:
+    // Keeps successful replies in `dir`, named by the request and `salt` (which must change with
+    // anything else that changes a reply): for the reference, whose replies never change.
+    void cache_replies(std::filesystem::path dir, std::string salt);
+
+  private:
+    task_reply run_child_task(task t, const std::string& request) const;
     const build_recipe& recipe_;
     std::filesystem::path library_dir_, vertex_shader_, model_dir_, work_dir_;
     process_limits limits_;
+    std::filesystem::path cache_dir_;
+    std::string cache_salt_;
 };
 
 // "SIGSEGV: segmentation fault" and the like, for the signals student code dies of.

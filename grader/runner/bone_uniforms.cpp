@@ -22,14 +22,17 @@ static void set_bone(const bone_uniform_locations& l, int i, const bone_pose& p)
 }
 
 void fill_bone_uniforms(const bone_uniform_locations& locations, const std::vector<bone_pose>& poses) {
-    for (int i = 0; i < static_cast<int>(poses.size()) && i < max_bones; ++i) set_bone(locations, i, poses[i]);
+    for (int i = 0; i < static_cast<int>(poses.size()) && i < max_bones; ++i)
+        set_bone(locations, i, poses[i]);
 }
 
 void fill_bone_uniforms(const bone_uniform_locations& locations, const bone_pose& pose, int count) {
     for (int i = 0; i < count && i < max_bones; ++i) set_bone(locations, i, pose);
 }
 
-bone_pose sentinel_pose() { return {glm::quat(-7.f, -7.f, -7.f, -7.f), -7.f, glm::vec3(-7.f)}; }
+bone_pose sentinel_pose() {
+    return {glm::quat(-7.f, -7.f, -7.f, -7.f), -7.f, glm::vec3(-7.f)};
+}
 
 bone_pose read_bone_uniform(GLuint program, const bone_uniform_locations& l, int i) {
     float r[4] = {0, 0, 0, 0}, t[3] = {0, 0, 0}, s = 0.f;

@@ -93,7 +93,8 @@ std::string skinning(const task_context& context, wire_reader& in) {
     try {
         const std::string source = fw::read_text_file(context.vertex_shader);
         const std::string name = context.vertex_shader.filename().string();
-        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name)}, name, fw::capture_varyings);
+        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name)}, name,
+                                   fw::capture_varyings);
     } catch (const std::exception& e) {
         throw shader_failure(e.what());
     }
@@ -112,7 +113,8 @@ std::string skinning(const task_context& context, wire_reader& in) {
     for (std::uint32_t k = 0; k < sets; ++k) {
         const std::vector<bone_pose> poses = in.poses(max_bones);
         fill_bone_uniforms(locations, poses);
-        for (const fw::captured_vertex& v : fw::capture_vertices(mesh)) out.vec3(v.position), out.vec3(v.normal);
+        for (const fw::captured_vertex& v : fw::capture_vertices(mesh))
+            out.vec3(v.position), out.vec3(v.normal);
     }
     return out.data();
 }
@@ -156,7 +158,8 @@ std::string frames(const task_context& context, wire_reader& in) {
     if (width < 16 || height < 16 || width > 4096 || height > 4096) throw runner_failure("bad image size");
     std::unique_ptr<fw::scene_renderer> renderer;
     try {
-        renderer = std::make_unique<fw::scene_renderer>(m, context.vertex_shader, context.source_dir / "shaders");
+        renderer =
+            std::make_unique<fw::scene_renderer>(m, context.vertex_shader, context.source_dir / "shaders");
     } catch (const fw::shader_error& e) {
         throw shader_failure(e.what());
     }
@@ -179,14 +182,29 @@ std::string run_task(task t, const task_context& context, const std::string& req
     wire_reader in(request);
     std::string reply;
     switch (t) {
-    case task::compose: reply = compose(context, in); break;
-    case task::uniforms: reply = uniforms(context, in); break;
-    case task::skinning: reply = skinning(context, in); break;
-    case task::choose: reply = choose(in); break;
-    case task::interpolate: reply = interpolate_pairs(in); break;
-    case task::ease: reply = ease_samples(in); break;
-    case task::frames: reply = frames(context, in); break;
-    default: throw runner_failure("unknown task " + std::to_string(static_cast<unsigned>(t)));
+    case task::compose:
+        reply = compose(context, in);
+        break;
+    case task::uniforms:
+        reply = uniforms(context, in);
+        break;
+    case task::skinning:
+        reply = skinning(context, in);
+        break;
+    case task::choose:
+        reply = choose(in);
+        break;
+    case task::interpolate:
+        reply = interpolate_pairs(in);
+        break;
+    case task::ease:
+        reply = ease_samples(in);
+        break;
+    case task::frames:
+        reply = frames(context, in);
+        break;
+    default:
+        throw runner_failure("unknown task " + std::to_string(static_cast<unsigned>(t)));
     }
     in.expect_end();
     return reply;

@@ -29,12 +29,15 @@ void wire_reader::need(std::size_t count) const {
 std::uint32_t wire_reader::u32() {
     need(4);
     std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes_[offset_ + i])) << (8 * i);
+    for (int i = 0; i < 4; ++i)
+        v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes_[offset_ + i])) << (8 * i);
     offset_ += 4;
     return v;
 }
 
-float wire_reader::f32() { return std::bit_cast<float>(u32()); }
+float wire_reader::f32() {
+    return std::bit_cast<float>(u32());
+}
 
 glm::vec3 wire_reader::vec3() {
     const float x = f32(), y = f32(), z = f32();
@@ -57,8 +60,8 @@ bone_pose wire_reader::pose() {
 std::vector<bone_pose> wire_reader::poses(std::uint32_t max_count) {
     const std::uint32_t count = u32();
     if (count > max_count)
-        throw wire_error("message has " + std::to_string(count) + " transforms, at most " + std::to_string(max_count) +
-                         " expected");
+        throw wire_error("message has " + std::to_string(count) + " transforms, at most " +
+                         std::to_string(max_count) + " expected");
     need(static_cast<std::size_t>(count) * 32);
     std::vector<bone_pose> result(count);
     for (bone_pose& p : result) p = pose();
@@ -68,7 +71,8 @@ std::vector<bone_pose> wire_reader::poses(std::uint32_t max_count) {
 std::string wire_reader::text(std::uint32_t max_length) {
     const std::uint32_t length = u32();
     if (length > max_length)
-        throw wire_error("text of " + std::to_string(length) + " bytes, at most " + std::to_string(max_length));
+        throw wire_error("text of " + std::to_string(length) + " bytes, at most " +
+                         std::to_string(max_length));
     return bytes(length);
 }
 

@@ -20,10 +20,10 @@ struct wire_error : std::runtime_error {
 
 void put_bone_pose(fw::byte_writer& out, const bone_pose& p);
 void put_bone_poses(fw::byte_writer& out, const std::vector<bone_pose>& poses); // count, then each
-void put_text(fw::byte_writer& out, const std::string& text);                    // length, then bytes
+void put_text(fw::byte_writer& out, const std::string& text);                   // length, then bytes
 
 class wire_reader {
-public:
+  public:
     explicit wire_reader(std::string_view bytes) : bytes_(bytes) {}
 
     std::uint32_t u32();
@@ -40,7 +40,7 @@ public:
     bool at_end() const { return offset_ == bytes_.size(); }
     void expect_end() const; // throws when bytes are left over
 
-private:
+  private:
     void need(std::size_t count) const;
     std::string_view bytes_;
     std::size_t offset_ = 0;

@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+extern char** environ;
+
 namespace grader {
 namespace {
 
@@ -21,7 +23,28 @@ void set_limit(int resource, rlim_t value) {
 }
 
 // In the child, between fork and exec: only async-signal-safe calls from here on.
-[[noreturn]] void exec_child(const std::vector<std::string>& argv, const std::filesystem::path& work_dir,
+// The environment for the child, built before fork: the child may only call async-signal-safe
+// functions, and setenv is not one of them (nor safe beside other threads).
+std::vector<std::string> child_environment(const std::vector<std::string>& changes) {
+    std::vector<std::string> result = changes;
+    for (char** e = environ; *e; ++e) {
+        const std::string entry = *e;
+        const std::string name = entry.substr(0, entry.find('='));
+        bool replaced = false;
+        for (const std::string& c : changes) replaced |= c.compare(0, name.size() + 1, name + "=") == 0;
+        if (!replaced) result.push_back(entry);
+    }
+    return result;
+}
+
+std::vector<char*> pointers(const std::vector<std::string>& strings) {
+    std::vector<char*> result;
+    for (const std::string& s : strings) result.push_back(const_cast<char*>(s.c_str()));
+    result.push_back(nullptr);
+    return result;
+}
+
+[[noreturn]] void exec_child(char* const* argv, char* const* envp, const std::filesystem::path& work_dir,
                              const process_limits& limits, int in_fd, int out_fd, int reply_fd) {
     setpgid(0, 0); // its own process group, so that a timeout kills whatever it forked too
     dup2(in_fd, STDIN_FILENO);
@@ -35,20 +58,21 @@ void set_limit(int resource, rlim_t value) {
     set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
     set_limit(RLIMIT_FSIZE, limits.file_bytes);
     set_limit(RLIMIT_CORE, 0);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
+    execve(argv[0], argv, envp);
     _exit(127);
 }
 
 } // namespace
 
 child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
-                        const std::filesystem::path& work_dir, const process_limits& limits) {
+                        const std::filesystem::path& work_dir, const process_limits& limits,
+                        const std::vector<std::string>& environment) {
     child_outcome outcome;
+    const std::vector<std::string> env = child_environment(environment);
+    const std::vector<char*> argv_pointers = pointers(argv), env_pointers = pointers(env);
     int in_pipe[2], out_pipe[2], reply_pipe[2];
-    if (pipe2(in_pipe, O_CLOEXEC) != 0 || pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(reply_pipe, O_CLOEXEC) != 0) {
+    if (pipe2(in_pipe, O_CLOEXEC) != 0 || pipe2(out_pipe, O_CLOEXEC) != 0 ||
+        pipe2(reply_pipe, O_CLOEXEC) != 0) {
         outcome.output = std::string("cannot create pipes: ") + std::strerror(errno);
         return outcome;
     }
@@ -58,7 +82,9 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
         outcome.output = std::string("cannot start a process: ") + std::strerror(errno);
         return outcome;
     }
-    if (pid == 0) exec_child(argv, work_dir, limits, in_pipe[0], out_pipe[1], reply_pipe[1]);
+    if (pid == 0)
+        exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, in_pipe[0], out_pipe[1],
+                   reply_pipe[1]);
     setpgid(pid, pid); // also here: whichever of the two runs first, the group exists before a kill
     outcome.started = true;
     close(in_pipe[0]), close(out_pipe[1]), close(reply_pipe[1]);
@@ -72,14 +98,16 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     const auto deadline = start + std::chrono::duration<double>(limits.wall_seconds);
     char buffer[65536];
     while (out_fd >= 0 || rep_fd >= 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
             outcome.timed_out = true;
             kill(-pid, SIGKILL);
             break;
         }
         pollfd fds[3] = {{out_fd, POLLIN, 0}, {rep_fd, POLLIN, 0}, {in_fd, POLLOUT, 0}};
-        if (poll(fds, 3, static_cast<int>(std::min<long long>(left.count(), 1000))) < 0 && errno != EINTR) break;
+        if (poll(fds, 3, static_cast<int>(std::min<long long>(left.count(), 1000))) < 0 && errno != EINTR)
+            break;
         if (in_fd >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
             const ssize_t n = write(in_fd, input.data() + fed, input.size() - fed);
             if (n > 0) fed += static_cast<std::size_t>(n);
@@ -87,16 +115,19 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
         }
         if (out_fd >= 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR))) {
             const ssize_t n = read(out_fd, buffer, sizeof buffer);
-            if (n <= 0) close(out_fd), out_fd = -1;
+            if (n <= 0)
+                close(out_fd), out_fd = -1;
             else {
                 outcome.output_total += static_cast<std::size_t>(n);
-                const std::size_t room = limits.output_bytes - std::min(limits.output_bytes, outcome.output.size());
+                const std::size_t room =
+                    limits.output_bytes - std::min(limits.output_bytes, outcome.output.size());
                 outcome.output.append(buffer, std::min(room, static_cast<std::size_t>(n)));
             }
         }
         if (rep_fd >= 0 && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) {
             const ssize_t n = read(rep_fd, buffer, sizeof buffer);
-            if (n <= 0) close(rep_fd), rep_fd = -1;
+            if (n <= 0)
+                close(rep_fd), rep_fd = -1;
             else if (outcome.reply.size() + static_cast<std::size_t>(n) > limits.reply_bytes) {
                 outcome.reply_too_long = true;
                 kill(-pid, SIGKILL);

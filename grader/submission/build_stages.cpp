@@ -1,11 +1,10 @@
 #include "submission/build_stages.hpp"
 
+#include "core/fingerprint.hpp"
 #include "gl/shader.hpp"
 #include "submission/submission.hpp"
 
-#include <cstdint>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 #include <unistd.h>
 
@@ -14,22 +13,33 @@ namespace fs = std::filesystem;
 
 build_recipe load_recipe(const fs::path& file) {
     std::ifstream in(file);
-    if (!in) throw grader_error(file.string() + ": not found (build the project first: cmake --build --preset default)");
+    if (!in)
+        throw grader_error(file.string() +
+                           ": not found (build the project first: cmake --build --preset default)");
     build_recipe r;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         if (line.empty()) continue;
         const auto eq = line.find('=');
-        if (eq == std::string::npos) throw grader_error(file.string() + ":" + std::to_string(number) + ": no '='");
+        if (eq == std::string::npos)
+            throw grader_error(file.string() + ":" + std::to_string(number) + ": no '='");
         const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-        if (key == "compiler") r.compiler = value;
-        else if (key == "flag") r.flags.push_back(value);
-        else if (key == "include") r.include_dirs.push_back(value);
-        else if (key == "sanitized") r.sanitized = value == "1";
-        else if (key == "runner") r.runner = value;
-        else if (key == "reference_library_dir") r.reference_library_dir = value;
-        else if (key == "source_dir") r.source_dir = value;
-        else throw grader_error(file.string() + ":" + std::to_string(number) + ": unknown key '" + key + "'");
+        if (key == "compiler")
+            r.compiler = value;
+        else if (key == "flag")
+            r.flags.push_back(value);
+        else if (key == "include")
+            r.include_dirs.push_back(value);
+        else if (key == "sanitized")
+            r.sanitized = value == "1";
+        else if (key == "runner")
+            r.runner = value;
+        else if (key == "reference_library_dir")
+            r.reference_library_dir = value;
+        else if (key == "source_dir")
+            r.source_dir = value;
+        else
+            throw grader_error(file.string() + ":" + std::to_string(number) + ": unknown key '" + key + "'");
     }
     if (r.compiler.empty() || r.runner.empty()) throw grader_error(file.string() + ": incomplete recipe");
     return r;
@@ -37,20 +47,14 @@ build_recipe load_recipe(const fs::path& file) {
 
 namespace {
 
-// FNV-1a: a stable hash of the source and the flags, to name the cache entry.
+// Names the cache entry: the source and everything that changes what the compiler makes of it.
 std::string cache_key(const std::string& source, const build_recipe& recipe) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&](const std::string& text) {
-        for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-        h = (h ^ 0xff) * 1099511628211ull; // a separator, so that "ab"+"c" differs from "a"+"bc"
-    };
-    mix(source);
-    mix(recipe.compiler);
-    for (const auto& f : recipe.flags) mix(f);
-    for (const auto& i : recipe.include_dirs) mix(i);
-    std::ostringstream name;
-    name << std::hex << std::setw(16) << std::setfill('0') << h;
-    return name.str();
+    fingerprint f;
+    // The runner changes whenever the framework it was built from does: its headers too.
+    f.add(source).add(recipe.compiler).add_file(recipe.runner);
+    for (const auto& flag : recipe.flags) f.add(flag);
+    for (const auto& dir : recipe.include_dirs) f.add(dir);
+    return f.hex();
 }
 
 } // namespace
@@ -80,7 +84,8 @@ stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe
     const child_outcome compiled = run_child(argv, "", scratch, limits);
     result.seconds = compiled.seconds;
     result.log = compiled.output;
-    if (compiled.timed_out) result.log += "\nthe compiler was stopped after " + std::to_string(limits.wall_seconds) + " s";
+    if (compiled.timed_out)
+        result.log += "\nthe compiler was stopped after " + std::to_string(limits.wall_seconds) + " s";
     result.ok = compiled.started && compiled.exit_code == 0 && !compiled.timed_out;
     if (result.ok) {
         // Renamed only when complete: a half-written library never counts as a cache hit.

@@ -15,10 +15,10 @@ struct build_recipe {
     std::string compiler;
     std::vector<std::string> flags;
     std::vector<std::string> include_dirs;
-    bool sanitized = false;                     // sanitizer builds cannot take a memory limit
-    std::filesystem::path runner;               // student_runner
+    bool sanitized = false;                      // sanitizer builds cannot take a memory limit
+    std::filesystem::path runner;                // student_runner
     std::filesystem::path reference_library_dir; // holds the reference's libstages.so
-    std::filesystem::path source_dir;           // the project
+    std::filesystem::path source_dir;            // the project
 };
 
 // Reads the recipe; throws grader_error naming the file and the line when it is not readable.

@@ -23,19 +23,23 @@ submission find_submission(const fs::path& folder) {
     if (!fs::is_directory(folder, error)) throw grader_error(folder.string() + ": not a folder");
     submission s{folder, required(folder, stages_file), required(folder, shader_file), {}};
     // Listed so that a student sees what the grader did not look at (helpers, a second shader...).
-    for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, error);
+    for (auto it =
+             fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, error);
          it != fs::recursive_directory_iterator(); it.increment(error)) {
         if (error) break;
         if (it->is_directory(error)) continue;
         const fs::path relative = fs::relative(it->path(), folder, error);
-        if (relative != stages_file && relative != shader_file) s.ignored_files.push_back(relative.generic_string());
+        if (relative != stages_file && relative != shader_file)
+            s.ignored_files.push_back(relative.generic_string());
     }
     std::sort(s.ignored_files.begin(), s.ignored_files.end());
     return s;
 }
 
 submission working_tree_submission(const fs::path& source_dir) {
-    return {source_dir, required(source_dir / "student", stages_file), required(source_dir / "shaders", shader_file),
+    return {source_dir,
+            required(source_dir / "student", stages_file),
+            required(source_dir / "shaders", shader_file),
             {}};
 }
 

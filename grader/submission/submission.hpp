@@ -19,8 +19,8 @@ inline constexpr const char* shader_file = "skinning.vert";
 
 struct submission {
     std::filesystem::path folder;
-    std::filesystem::path stages_cpp;    // the C++ stages
-    std::filesystem::path vertex_shader; // stage 3
+    std::filesystem::path stages_cpp;       // the C++ stages
+    std::filesystem::path vertex_shader;    // stage 3
     std::vector<std::string> ignored_files; // relative to folder, sorted
 };
 

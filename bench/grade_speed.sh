@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# How fast the grader is, on the reference submitted as a student (all checks run to the end):
+#   1. grading an already built submission (the compiled stages are cached),
+#   2. the loop "edit the student source, regrade" (each edit changes stages.cpp, so it compiles).
+# Prints each run and the median of 7. Usage: bench/grade_speed.sh [build dir, default build/default]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$(realpath "${1:-build/default}")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp reference/stages.cpp reference/skinning.vert "$work/"
+
+run() { # prints the wall-clock seconds of one grading
+  local start end
+  start=$(date +%s.%N)
+  "$build/grader/grade" "$work" --out "$work/report" --no-colour >/dev/null || true
+  end=$(date +%s.%N)
+  echo "$end - $start" | bc
+}
+median() { printf '%s\n' "$@" | sort -n | sed -n "$(( ($# + 1) / 2 ))p"; }
+
+run >/dev/null # fills the caches: the compiled stages and the reference's replies
+built=()
+for i in 1 2 3 4 5 6 7; do built+=("$(run)"); done
+echo "grade, already built submission: ${built[*]}; median $(median "${built[@]}") s"
+
+edited=()
+for i in 1 2 3 4 5 6 7; do
+  echo "// edit $RANDOM$RANDOM $i" >> "$work/stages.cpp"
+  edited+=("$(run)")
+done
+echo "edit stages.cpp, regrade:        ${edited[*]}; median $(median "${edited[@]}") s"

@@ -77,9 +77,14 @@ struct graded {
     json report;
 };
 
-graded grade(const fs::path& folder, const fs::path& dir) {
+graded grade(const fs::path& folder, const fs::path& dir, const json& config = nullptr) {
+    std::string options;
+    if (!config.is_null()) {
+        std::ofstream(dir / "config.json") << config.dump();
+        options = " --config " + quoted((dir / "config.json").string());
+    }
     const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
-                                             " --no-colour --out " + quoted((dir / "report").string()));
+                                             " --no-colour --out " + quoted((dir / "report").string()) + options);
     json report;
     if (fs::exists(dir / "report/report.json")) report = json::parse(read(dir / "report/report.json"));
     return {r.exit_code, r.output, report};
@@ -100,7 +105,7 @@ class Mutant : public testing::TestWithParam<std::string> {};
 TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
     const json& c = find("mutants", GetParam());
     const fs::path dir = fresh_dir(GetParam());
-    const graded g = grade(make_submission(c, dir), dir);
+    const graded g = grade(make_submission(c, dir), dir, c.value("config", json()));
     ASSERT_EQ(g.exit_code, 1) << g.output;
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);

@@ -56,6 +56,7 @@ add_library(grader_core STATIC
   core/task_runner.cpp
   checks/compare.cpp
   checks/context.cpp
+  checks/image_plugin.cpp
   checks/images.cpp
   checks/stage1_static_pose.cpp
   checks/stage2_bone_uniforms.cpp
@@ -72,9 +73,15 @@ find_package(nlohmann_json 3 REQUIRED)
 # skinning_gl for reading shaders and writing images; the stage functions are never linked here.
 target_link_libraries(grader_core PUBLIC grader_report skinning_gl nlohmann_json::nlohmann_json)
 
+# The image comparison, opened by the grader at run time (images/frame_compare.hpp says why).
+add_library(grader_images MODULE images/frame_compare.cpp)
+target_include_directories(grader_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_images PRIVATE PkgConfig::OIIO)
+target_compile_definitions(grader_core PRIVATE GRADER_IMAGE_PLUGIN="$<TARGET_FILE:grader_images>")
+
 add_executable(grade main.cpp)
 target_link_libraries(grade PRIVATE grader_core)
 target_compile_definitions(grade PRIVATE GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt"
   GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 # The grader runs these: build them with it.
-add_dependencies(grade student_runner reference_stages_shared)
+add_dependencies(grade student_runner reference_stages_shared grader_images)

@@ -1,6 +1,7 @@
 // grade: grades a submission of the skeletal-animation practice against the reference.
 // See grader/README.md for the flags, the config, the reports and the exit codes.
 
+#include "checks/image_plugin.hpp"
 #include "core/grade.hpp"
 #include "report/console.hpp"
 #include "report/json_report.hpp"
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
         std::cout << usage;
         return all_passed;
     }
+    grader::preload_image_plugin(); // on a thread of its own, while the submission builds
     try {
         grader::grade_request request;
         request.recipe = grader::load_recipe(GRADER_RECIPE);

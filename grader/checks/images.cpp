@@ -5,45 +5,13 @@
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
+#include "checks/image_plugin.hpp"
 #include "model/byte_writer.hpp"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <cstdio>
 
 namespace grader {
 namespace {
-
-OIIO::ImageBuf to_buffer(const std::string& rgba, int width, int height) {
-    OIIO::ImageBuf buffer(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));
-    buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, rgba.data());
-    return buffer;
-}
-
-struct frame_comparison {
-    long failing = 0; // pixels outside the neighbourhood's range by more than the tolerance
-    double fraction = 0.0;
-    OIIO::ImageBuf diff; // |student - reference|, brightened
-};
-
-frame_comparison compare_frame(const OIIO::ImageBuf& student, const OIIO::ImageBuf& reference,
-                               const tolerances& tol) {
-    const int window = 2 * tol.image_neighbourhood + 1;
-    const OIIO::ImageBuf high = OIIO::ImageBufAlgo::dilate(reference, window, window);
-    const OIIO::ImageBuf low = OIIO::ImageBufAlgo::erode(reference, window, window);
-    // The student's pixel pulled into [low, high]: equal to it wherever it matches some neighbour.
-    const OIIO::ImageBuf nearest = OIIO::ImageBufAlgo::max(OIIO::ImageBufAlgo::min(student, high), low);
-    const auto stats = OIIO::ImageBufAlgo::compare(student, nearest, tol.image_channel, tol.image_channel);
-    frame_comparison c;
-    c.failing = static_cast<long>(stats.nfail);
-    const auto& spec = student.spec();
-    c.fraction = static_cast<double>(stats.nfail) / (static_cast<double>(spec.width) * spec.height);
-    const float gain[4] = {4.f, 4.f, 4.f, 0.f}, opaque[4] = {0.f, 0.f, 0.f, 1.f};
-    c.diff = OIIO::ImageBufAlgo::mad(OIIO::ImageBufAlgo::absdiff(student, reference),
-                                     OIIO::cspan<float>(gain), OIIO::cspan<float>(opaque));
-    return c;
-}
 
 std::string time_name(float t) {
     char text[32];
@@ -82,22 +50,27 @@ check_result check_images(const grading_context& context) {
 
     const std::filesystem::path dir = context.out_dir / "images";
     std::filesystem::create_directories(dir);
+    const grader_compare_frame_fn compare = compare_frame_function();
+    const tolerances& tol = context.config.tolerance;
     int matching = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {
-        const OIIO::ImageBuf student = to_buffer(got.payload.substr(k * frame_bytes, frame_bytes), w, h);
-        const OIIO::ImageBuf reference = to_buffer(want.payload.substr(k * frame_bytes, frame_bytes), w, h);
-        const frame_comparison c = compare_frame(student, reference, context.config.tolerance);
         const std::string name = time_name(times[k]);
-        student.write((dir / ("student_" + name + ".png")).string());
-        reference.write((dir / ("reference_" + name + ".png")).string());
-        c.diff.write((dir / ("diff_" + name + ".png")).string());
-        if (c.fraction <= context.config.tolerance.image_failing_fraction) {
+        const auto frame = [&](const std::string& payload) {
+            return reinterpret_cast<const unsigned char*>(payload.data()) + k * frame_bytes;
+        };
+        grader_frame_comparison c{};
+        char error[512] = "";
+        if (compare(frame(got.payload), frame(want.payload), w, h, tol.image_neighbourhood, tol.image_channel,
+                    (dir / ("student_" + name + ".png")).c_str(), (dir / ("reference_" + name + ".png")).c_str(),
+                    (dir / ("diff_" + name + ".png")).c_str(), &c, error, sizeof error) != 0)
+            throw grader_error(error);
+        if (c.fraction <= tol.image_failing_fraction) {
             ++matching;
             continue;
         }
         result.details.push_back("time " + number(times[k]) + ": " + std::to_string(c.failing) + " pixels (" +
-                                 number(static_cast<float>(100.0 * c.fraction)) +
-                                 "%) differ; see images/diff_" + name + ".png");
+                                 number(static_cast<float>(100.0 * c.fraction)) + "%) differ; see images/diff_" + name +
+                                 ".png");
     }
     if (matching == static_cast<int>(times.size())) return passed(result);
     result.outcome = verdict::fail;

@@ -1,5 +1,6 @@
 #include "checks/compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -43,8 +44,31 @@ std::string describe(const glm::vec3& v) {
     return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")";
 }
 
+static std::string describe(const glm::quat& q) {
+    return "(" + number(q.w) + ", " + number(q.x) + ", " + number(q.y) + ", " + number(q.z) + ")";
+}
+
+std::vector<std::string> describe_difference(const bone_pose& expected, const bone_pose& got,
+                                             float tolerance) {
+    std::vector<std::string> lines;
+    const glm::quat e = expected.rotation, g = got.rotation;
+    const float same =
+        std::max({std::abs(e.w - g.w), std::abs(e.x - g.x), std::abs(e.y - g.y), std::abs(e.z - g.z)});
+    const float negated =
+        std::max({std::abs(e.w + g.w), std::abs(e.x + g.x), std::abs(e.y + g.y), std::abs(e.z + g.z)});
+    if (!(std::min(same, negated) <= tolerance))
+        lines.push_back("rotation wxyz: expected " + describe(e) + ", got " + describe(g));
+    if (!(std::abs(expected.scale - got.scale) <= tolerance))
+        lines.push_back("scale: expected " + number(expected.scale) + ", got " + number(got.scale));
+    if (!(glm::length(expected.translation - got.translation) <= tolerance))
+        lines.push_back("translation: expected " + describe(expected.translation) + ", got " +
+                        describe(got.translation));
+    if (lines.empty()) lines.push_back("expected " + describe(expected) + ", got " + describe(got));
+    return lines;
+}
+
 std::string describe(const bone_pose& p) {
-    return "rotation (w, x, y, z) = (" + number(p.rotation.w) + ", " + number(p.rotation.x) + ", " +
+    return "rotation wxyz (" + number(p.rotation.w) + ", " + number(p.rotation.x) + ", " +
            number(p.rotation.y) + ", " + number(p.rotation.z) + "), scale " + number(p.scale) +
            ", translation " + describe(p.translation);
 }

@@ -61,16 +61,17 @@ check_result check_images(const grading_context& context) {
         grader_frame_comparison c{};
         char error[512] = "";
         if (compare(frame(got.payload), frame(want.payload), w, h, tol.image_neighbourhood, tol.image_channel,
-                    (dir / ("student_" + name + ".png")).c_str(), (dir / ("reference_" + name + ".png")).c_str(),
-                    (dir / ("diff_" + name + ".png")).c_str(), &c, error, sizeof error) != 0)
+                    (dir / ("student_" + name + ".png")).c_str(),
+                    (dir / ("reference_" + name + ".png")).c_str(), (dir / ("diff_" + name + ".png")).c_str(),
+                    &c, error, sizeof error) != 0)
             throw grader_error(error);
         if (c.fraction <= tol.image_failing_fraction) {
             ++matching;
             continue;
         }
         result.details.push_back("time " + number(times[k]) + ": " + std::to_string(c.failing) + " pixels (" +
-                                 number(static_cast<float>(100.0 * c.fraction)) + "%) differ; see images/diff_" + name +
-                                 ".png");
+                                 number(static_cast<float>(100.0 * c.fraction)) +
+                                 "%) differ; see images/diff_" + name + ".png");
     }
     if (matching == static_cast<int>(times.size())) return passed(result);
     result.outcome = verdict::fail;

@@ -125,8 +125,9 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
         }
         details.push_back("first wrong: " + which + ", bone " + std::to_string(bone) + " (parent " +
                           std::to_string(bones[bone].parent_id) + ")");
-        details.push_back("expected " + describe(reference_globals[k][bone]));
-        details.push_back("got      " + describe(got[k][bone]));
+        for (const std::string& line :
+             describe_difference(reference_globals[k][bone], got[k][bone], tolerance))
+            details.push_back(line);
         details.push_back("tolerance: " + number(tolerance) + " on each entry of the bone's 4x4 matrix");
         std::string diagnosis = fixed_pose_diagnosis(got, poses, bones, tolerance);
         for (const mistake& m : known_mistakes()) {

@@ -115,8 +115,8 @@ check_result check_stage2(const grading_context& context) {
         const bool scale_ok = near(got.scale, want.scale, tol);
         if (rotation_ok && translation_ok && scale_ok) continue;
         std::vector<std::string> details{"first wrong: bone " + std::to_string(i) + " of " +
-                                             std::to_string(max_bones) + " sent",
-                                         "expected " + describe(want), "got      " + describe(got)};
+                                         std::to_string(max_bones) + " sent"};
+        for (const std::string& line : describe_difference(want, got, tol)) details.push_back(line);
         std::string diagnosis = "the values read back differ from the transforms uploaded";
         if (untouched(got.rotation) && got.scale == -7.f && i > 0)
             diagnosis = "only some bones uploaded: bones 0.." + std::to_string(i - 1) + " are set, bone " +

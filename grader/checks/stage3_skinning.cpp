@@ -167,9 +167,9 @@ check_result check_stage3(const grading_context& context,
                  ", " + std::to_string(input.bone_id[1]) + ", weights " +
                  std::to_string(input.bone_weight[0]) + "/255, " + std::to_string(input.bone_weight[1]) +
                  "/255) in " + which,
-             "expected position " + describe(expected[k][v].position) + ", normal " +
-                 describe(expected[k][v].normal),
-             "got      position " + describe(got[k][v].position) + ", normal " + describe(got[k][v].normal),
+             "position: expected " + describe(expected[k][v].position) + ", got " +
+                 describe(got[k][v].position),
+             "normal: expected " + describe(expected[k][v].normal) + ", got " + describe(got[k][v].normal),
              "tolerance: " + number(pos_tol) + " for positions, " + number(normal_tol) +
                  " for unit normals"});
     }

@@ -193,8 +193,8 @@ check_result check_stage4(const grading_context& context) {
         }
         details.push_back("interpolate, first wrong: from " + describe(cases[i].a) + " to " +
                           describe(cases[i].b) + " at t = " + number(cases[i].t));
-        details.push_back("expected " + describe(expected_poses[i]));
-        details.push_back("got      " + describe(poses[i]));
+        for (const std::string& line : describe_difference(expected_poses[i], poses[i], interp_tol))
+            details.push_back(line);
     }
     if (choice_problem.empty() && interp_problem.empty()) return passed(result);
     const double earned = (choice_problem.empty() ? 0.5 : 0.0) + (interp_problem.empty() ? 0.5 : 0.0);

@@ -15,15 +15,16 @@ OIIO::ImageBuf to_buffer(const unsigned char* rgba, int width, int height) {
 }
 
 void write(const OIIO::ImageBuf& image, const char* file) {
-    if (!image.write(file)) throw std::runtime_error(std::string(file) + ": cannot write the image: " + image.geterror());
+    if (!image.write(file))
+        throw std::runtime_error(std::string(file) + ": cannot write the image: " + image.geterror());
 }
 
 } // namespace
 
-extern "C" int grader_compare_frame(const unsigned char* student_rgba, const unsigned char* reference_rgba, int width,
-                                    int height, int neighbourhood, float channel_tolerance, const char* student_png,
-                                    const char* reference_png, const char* diff_png, grader_frame_comparison* result,
-                                    char* error, int error_capacity) {
+extern "C" int grader_compare_frame(const unsigned char* student_rgba, const unsigned char* reference_rgba,
+                                    int width, int height, int neighbourhood, float channel_tolerance,
+                                    const char* student_png, const char* reference_png, const char* diff_png,
+                                    grader_frame_comparison* result, char* error, int error_capacity) {
     try {
         const OIIO::ImageBuf student = to_buffer(student_rgba, width, height);
         const OIIO::ImageBuf reference = to_buffer(reference_rgba, width, height);
@@ -33,13 +34,15 @@ extern "C" int grader_compare_frame(const unsigned char* student_rgba, const uns
         const OIIO::ImageBuf high = OIIO::ImageBufAlgo::dilate(reference, window, window);
         const OIIO::ImageBuf low = OIIO::ImageBufAlgo::erode(reference, window, window);
         const OIIO::ImageBuf nearest = OIIO::ImageBufAlgo::max(OIIO::ImageBufAlgo::min(student, high), low);
-        const auto stats = OIIO::ImageBufAlgo::compare(student, nearest, channel_tolerance, channel_tolerance);
+        const auto stats =
+            OIIO::ImageBufAlgo::compare(student, nearest, channel_tolerance, channel_tolerance);
         result->failing = static_cast<long>(stats.nfail);
         result->fraction = static_cast<double>(stats.nfail) / (static_cast<double>(width) * height);
 
         const float gain[4] = {4.f, 4.f, 4.f, 0.f}, opaque[4] = {0.f, 0.f, 0.f, 1.f};
-        const OIIO::ImageBuf diff = OIIO::ImageBufAlgo::mad(OIIO::ImageBufAlgo::absdiff(student, reference),
-                                                            OIIO::cspan<float>(gain), OIIO::cspan<float>(opaque));
+        const OIIO::ImageBuf diff =
+            OIIO::ImageBufAlgo::mad(OIIO::ImageBufAlgo::absdiff(student, reference), OIIO::cspan<float>(gain),
+                                    OIIO::cspan<float>(opaque));
         write(student, student_png);
         write(reference, reference_png);
         write(diff, diff_png);

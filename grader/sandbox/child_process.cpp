@@ -22,7 +22,7 @@ void set_limit(int resource, rlim_t value) {
     setrlimit(resource, &limit);
 }
 
-// In the child, between fork and exec: only async-signal-safe calls from here on.
+// In the child, between vfork and exec: system calls only, on memory prepared by the parent.
 // The environment for the child, built before fork: the child may only call async-signal-safe
 // functions, and setenv is not one of them (nor safe beside other threads).
 std::vector<std::string> child_environment(const std::vector<std::string>& changes) {
@@ -77,7 +77,10 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
         return outcome;
     }
     const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = fork();
+    // vfork, not fork: the grader maps hundreds of libraries (OpenImageIO's), and fork would copy
+    // their page tables for every child only to throw them away at exec. The child only makes
+    // system calls before exec, as posix_spawn's own child does.
+    const pid_t pid = vfork();
     if (pid < 0) {
         outcome.output = std::string("cannot start a process: ") + std::strerror(errno);
         return outcome;

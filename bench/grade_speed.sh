@@ -30,3 +30,15 @@ for i in 1 2 3 4 5 6 7; do
   edited+=("$(run)")
 done
 echo "edit stages.cpp, regrade:        ${edited[*]}; median $(median "${edited[@]}") s"
+
+# A class of 5 already built submissions in one run (--class): seconds per submission.
+for s in 1 2 3 4 5; do mkdir -p "$work/class/s$s"; cp reference/stages.cpp reference/skinning.vert "$work/class/s$s/"; done
+"$build/grader/grade" --class "$work/class" --out "$work/class-report" >/dev/null || true
+per=()
+for i in 1 2 3 4 5; do
+  start=$(date +%s.%N)
+  "$build/grader/grade" --class "$work/class" --out "$work/class-report" >/dev/null || true
+  end=$(date +%s.%N)
+  per+=("$(echo "($end - $start) / 5" | bc -l | cut -c1-5)")
+done
+echo "grade --class, per built submission: ${per[*]}; median $(median "${per[@]}") s"

@@ -1,0 +1,56 @@
+// Grading a whole class in one run: one folder of reports per student, a CSV and a Markdown
+// summary, and a folder without the two files graded as zero with the reason, not a stop.
+
+#include "support/run_program.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::quoted;
+
+std::string read(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
+    const fs::path source = SKINNING_SOURCE_DIR;
+    const fs::path dir = fs::temp_directory_path() / ("skinning-class-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const fs::path class_dir = dir / "class";
+    for (const char* student : {"alice", "bob", "dave"}) fs::create_directories(class_dir / student);
+    fs::copy_file(source / "reference/stages.cpp", class_dir / "alice/stages.cpp");
+    fs::copy_file(source / "reference/skinning.vert", class_dir / "alice/skinning.vert");
+    fs::copy_file(source / "student/stages.cpp", class_dir / "bob/stages.cpp");
+    fs::copy_file(source / "shaders/skinning.vert", class_dir / "bob/skinning.vert");
+    std::ofstream(class_dir / "dave/notes.txt") << "forgot to hand in\n";
+
+    const auto r =
+        test_support::run_program(quoted(GRADE_PROGRAM) + " --class " + quoted(class_dir.string()) +
+                                  " --out " + quoted((dir / "out").string()));
+    EXPECT_EQ(r.exit_code, 1) << r.output; // some did not pass: not a failure of the grader
+    const std::string csv = read(dir / "out/class.csv");
+    EXPECT_NE(csv.find("student,points,max_points,stage1,stage2,stage3,stage4,stage5,images,problem\n"),
+              std::string::npos)
+        << csv;
+    EXPECT_NE(csv.find("\"alice\",100,100,20,15,25,20,10,10,\"\"\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\"bob\",0,100,0,0,0,0,0,0,\"\"\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\"dave\",0,100,,,,,,,\"Submission: "), std::string::npos) << csv;
+    EXPECT_NE(csv.find("stages.cpp: not found"), std::string::npos) << csv;
+    EXPECT_NE(read(dir / "out/class.md").find("| alice | 100/100 |"), std::string::npos);
+    const auto alice = nlohmann::json::parse(read(dir / "out/alice/report.json"));
+    EXPECT_EQ(alice["passed"], true);
+    EXPECT_TRUE(fs::exists(dir / "out/bob/report.xml"));
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+} // namespace

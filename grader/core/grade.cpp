@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <functional>
 #include <thread>
+#include <unistd.h>
 
 namespace grader {
 namespace {
@@ -99,7 +100,8 @@ grade_report grade(const grade_request& request) {
 
     const stages_build build =
         build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, compile_limits);
-    const std::filesystem::path work = request.out_dir / "work";
+    // The children's working folders: scratch space of this run, not part of the reports.
+    const std::filesystem::path work = request.cache_dir / ("work-" + std::to_string(::getpid()));
     const std::filesystem::path reference_shader = request.recipe.source_dir / "reference/skinning.vert";
     task_runner reference(request.recipe, request.recipe.reference_library_dir, reference_shader,
                           request.model_dir, work / "reference", stage_limits);
@@ -136,6 +138,9 @@ grade_report grade(const grade_request& request) {
     if (nothing_done && images.outcome == verdict::fail)
         images.outcome = verdict::not_implemented, images.diagnosis = "not implemented yet",
         images.details.clear();
+
+    std::error_code ignored;
+    std::filesystem::remove_all(work, ignored);
 
     grade_report report;
     report.submission = request.work.folder.string();

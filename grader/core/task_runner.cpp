@@ -116,10 +116,7 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
         return reply;
     }
     if (outcome.signal != 0) {
-        const bool memory = outcome.output.find("std::bad_alloc") != std::string::npos;
-        reply.problem =
-            memory ? "ran out of memory (limit " + std::to_string(limits_.memory_bytes >> 20) + " MiB)"
-                   : describe_signal(outcome.signal);
+        reply.problem = describe_signal(outcome.signal);
         return reply;
     }
     const std::string undefined = "undefined symbol: ";
@@ -143,6 +140,11 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
         return reply;
     }
     reply.ok = reply.status == reply_status::ok;
+    // The runner reports an allocation that the memory limit refused as the exception it is.
+    if (reply.status == reply_status::exception && reply.payload.find("bad_alloc") != std::string::npos &&
+        limits_.memory_bytes > 0)
+        reply.payload = "ran out of memory (limit " + std::to_string(limits_.memory_bytes >> 20) +
+                        " MiB): " + reply.payload;
     if (!reply.ok) reply.problem = reply.payload, reply.payload.clear();
     return reply;
 }

@@ -50,11 +50,13 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/grader_recipe.txt CONTENT "${recipe_lin
 add_subdirectory(report)
 
 add_library(grader_core STATIC
+  core/class_grading.cpp
   core/config.cpp
   core/fingerprint.cpp
   core/grade.cpp
   core/task_runner.cpp
   checks/compare.cpp
+  report/report_files.cpp
   checks/context.cpp
   checks/image_plugin.cpp
   checks/images.cpp

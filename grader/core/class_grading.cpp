@@ -1,0 +1,96 @@
+#include "core/class_grading.hpp"
+
+#include "report/report_files.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace grader {
+namespace fs = std::filesystem;
+namespace {
+
+// A submission that cannot be graded at all (missing files) still gets a row, and zero.
+grade_report grade_or_zero(grade_request request, const fs::path& folder) {
+    try {
+        request.work = find_submission(folder);
+    } catch (const grader_error& e) {
+        grade_report none;
+        none.submission = folder.string();
+        check_result missing;
+        missing.id = "submission";
+        missing.title = "Submission";
+        missing.outcome = verdict::error;
+        missing.diagnosis = e.what();
+        for (const auto& [id, points] : request.config.points) missing.max_points += points;
+        none.checks.push_back(missing);
+        return none;
+    }
+    return grade(request);
+}
+
+std::string csv_field(const std::string& text) {
+    std::string quoted = "\"";
+    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
+std::string points_text(double points) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", points);
+    return text;
+}
+
+} // namespace
+
+bool grade_class(grade_request request, const fs::path& class_dir, const fs::path& out,
+                 std::ostream& progress) {
+    std::error_code error;
+    if (!fs::is_directory(class_dir, error)) throw grader_error(class_dir.string() + ": not a folder");
+    std::vector<fs::path> folders;
+    for (const auto& entry : fs::directory_iterator(class_dir))
+        if (entry.is_directory()) folders.push_back(entry.path());
+    std::sort(folders.begin(), folders.end());
+    if (folders.empty()) throw grader_error(class_dir.string() + ": holds no submission folders");
+
+    const std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
+    std::string csv = "student,points,max_points", md = "# Class results\n\n| student | points |",
+                rule = "|---|---|";
+    for (const auto& id : ids) csv += "," + id, md += " " + id + " |", rule += "---|";
+    csv += ",problem\n";
+    md += "\n" + rule + "\n";
+    bool everyone_passed = true;
+    for (const fs::path& folder : folders) {
+        const std::string name = folder.filename().string();
+        request.out_dir = out / name;
+        fs::create_directories(request.out_dir);
+        const grade_report report = grade_or_zero(request, folder);
+        write_reports(report, request.out_dir);
+        everyone_passed &= report.all_passed();
+        const std::string total = points_text(report.points()) + "/" + points_text(report.max_points());
+        progress << name << ": " << total << '\n';
+        csv += csv_field(name) + "," + points_text(report.points()) + "," + points_text(report.max_points());
+        std::string shown = name; // a folder name in a table cell: its | must not end the cell
+        for (std::size_t at = 0; (at = shown.find('|', at)) != std::string::npos; at += 2)
+            shown.insert(at, "\\");
+        md += "| " + shown + " | " + total + " |";
+        std::string problem;
+        for (const auto& id : ids) {
+            std::string cell;
+            for (const auto& c : report.checks)
+                if (c.id == id) cell = points_text(c.points);
+            csv += "," + cell;
+            md += " " + (cell.empty() ? "-" : cell) + " |";
+        }
+        for (const auto& c : report.checks)
+            if (c.outcome == verdict::error && problem.empty()) problem = c.title + ": " + c.diagnosis;
+        csv += "," + csv_field(problem) + "\n";
+        md += "\n";
+    }
+    write_file(out / "class.csv", csv);
+    write_file(out / "class.md", md);
+    progress << "Class summary: " << (out / "class.csv").string()
+             << ", class.md; one folder of reports per student\n";
+    return everyone_passed;
+}
+
+} // namespace grader

@@ -25,15 +25,13 @@ target_link_libraries(student_runner PRIVATE reference_stages_shared skinning_gl
 set_target_properties(student_runner PROPERTIES ENABLE_EXPORTS ON SKIP_BUILD_RPATH ON)
 
 # How the grader compiles a submission's stages.cpp: this build's compiler, at -O1 without debug
-# information (it compiles in two thirds of the time of -O2 -g, and the stages are not where time
-# goes), with this build's sanitizers, so that the library fits the runner it is loaded into.
+# information (two thirds of the time of -O2 -g, and the stages are not where time goes). Never
+# with this build's sanitizers: they are there to test the project's code, and in a student's code
+# they would turn a crash into a sanitizer report instead of the signal the student should see.
 get_target_property(framework_includes skinning_core INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(glm_includes glm::glm INTERFACE_INCLUDE_DIRECTORIES)
 list(REMOVE_ITEM glm_includes /usr/include) # a system directory: -I would break #include_next
 set(recipe_flags -O1)
-if(SKINNING_SANITIZE)
-  list(APPEND recipe_flags -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-endif()
 set(recipe_lines "compiler=${CMAKE_CXX_COMPILER}")
 foreach(flag -std=c++20 -Wall -Wextra -fPIC -shared ${recipe_flags})
   string(APPEND recipe_lines "\nflag=${flag}")

@@ -52,6 +52,14 @@ std::string library_path(const std::filesystem::path& dir) {
     return dir.string() + (existing && *existing ? ":" + std::string(existing) : "");
 }
 
+// In sanitizer builds: a crash must end the child with its signal, as it does in a normal build,
+// not with AddressSanitizer's report and exit code 1; and a student's leak is not an error.
+std::string sanitizer_options() {
+    const char* existing = std::getenv("ASAN_OPTIONS");
+    return std::string(existing && *existing ? std::string(existing) + ":" : "") +
+           "handle_segv=0:handle_sigbus=0:handle_sigfpe=0:handle_abort=0:detect_leaks=0";
+}
+
 std::string seconds_text(double s) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", s);
@@ -95,9 +103,9 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
                                         model_dir_.string(), vertex_shader_.string(),
                                         recipe_.source_dir.string()};
     // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
-    const child_outcome outcome =
-        run_child(argv, request, work_dir_, limits_,
-                  {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1"});
+    const child_outcome outcome = run_child(argv, request, work_dir_, limits_,
+                                            {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1",
+                                             "ASAN_OPTIONS=" + sanitizer_options()});
     if (std::getenv("GRADER_TIMING"))
         std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t),
                      library_dir_.filename().c_str(), outcome.seconds);

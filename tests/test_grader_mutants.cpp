@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -83,8 +84,9 @@ graded grade(const fs::path& folder, const fs::path& dir, const json& config = n
         std::ofstream(dir / "config.json") << config.dump();
         options = " --config " + quoted((dir / "config.json").string());
     }
-    const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
-                                             " --no-colour --out " + quoted((dir / "report").string()) + options);
+    const auto r =
+        test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                  " --no-colour --out " + quoted((dir / "report").string()) + options);
     json report;
     if (fs::exists(dir / "report/report.json")) report = json::parse(read(dir / "report/report.json"));
     return {r.exit_code, r.output, report};
@@ -107,9 +109,12 @@ TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
     const fs::path dir = fresh_dir(GetParam());
     const graded g = grade(make_submission(c, dir), dir, c.value("config", json()));
     ASSERT_EQ(g.exit_code, 1) << g.output;
+    const std::vector<std::string> failing = c.contains("stages")
+                                                 ? c["stages"].get<std::vector<std::string>>()
+                                                 : std::vector<std::string>{c["stage"]};
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);
-        if (id == c["stage"]) {
+        if (std::find(failing.begin(), failing.end(), id) != failing.end()) {
             EXPECT_EQ(result["verdict"], c.value("verdict", "fail")) << id << ":\n" << g.output;
             EXPECT_NE(result["diagnosis"].get<std::string>().find(c["diagnosis"].get<std::string>()),
                       std::string::npos)

@@ -13,7 +13,9 @@ float matrix_difference(const bone_pose& a, const bone_pose& b) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) {
             const float d = std::abs(ma[c][r] - mb[c][r]);
-            if (!(d <= largest)) largest = d; // NaN counts as the largest difference of all
+            // NaN or infinity anywhere is as wrong as can be, whatever the other entries say.
+            if (!std::isfinite(d)) return std::numeric_limits<float>::infinity();
+            largest = std::max(largest, d);
         }
     return largest;
 }
@@ -21,10 +23,7 @@ float matrix_difference(const bone_pose& a, const bone_pose& b) {
 float largest_difference(const std::vector<bone_pose>& a, const std::vector<bone_pose>& b) {
     if (a.size() != b.size()) return std::numeric_limits<float>::infinity();
     float largest = 0.f;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const float d = matrix_difference(a[i], b[i]);
-        if (!(d <= largest)) largest = d;
-    }
+    for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, matrix_difference(a[i], b[i]));
     return largest;
 }
 

@@ -1,6 +1,7 @@
 #include "checks/context.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace grader {
 namespace {
@@ -49,12 +50,24 @@ check_result start_check(const grading_context& context, const char* id, const c
 }
 
 check_result& errored(check_result& result, const task_reply& reply) {
+    return errored(result, reply, reply.problem);
+}
+
+check_result& errored(check_result& result, const task_reply& reply, const std::string& problem) {
     result.outcome = verdict::error;
     result.points = 0;
-    result.diagnosis = reply.problem;
+    result.diagnosis = problem;
     // The first lines of what the code printed, if anything: often the best clue to a crash.
     if (!reply.output.empty()) result.details.push_back("it printed: " + reply.output.substr(0, 300));
     return result;
+}
+
+std::vector<std::string> log_lines(const std::string& log, std::size_t max, const std::string& containing) {
+    std::vector<std::string> lines;
+    std::istringstream in(log);
+    for (std::string line; lines.size() < max && std::getline(in, line);)
+        if (!line.empty() && line.find(containing) != std::string::npos) lines.push_back(line);
+    return lines;
 }
 
 check_result& passed(check_result& result) {

@@ -29,8 +29,14 @@ std::vector<pose> test_poses(const grading_context& context);
 // The start of a result for a stage, with its points from the config.
 check_result start_check(const grading_context& context, const char* id, const char* title);
 
-// Marks `result` as not run to the end, with the child's problem as the diagnosis.
+// Marks `result` as not run to the end, with the child's problem (or `problem`) as the diagnosis.
 check_result& errored(check_result& result, const task_reply& reply);
+check_result& errored(check_result& result, const task_reply& reply, const std::string& problem);
+
+// The first `max` non-empty lines of a compiler's or driver's log, only those containing
+// `containing` when it is given.
+std::vector<std::string> log_lines(const std::string& log, std::size_t max,
+                                   const std::string& containing = "");
 
 // Awards all points, or none.
 check_result& passed(check_result& result);

@@ -34,18 +34,13 @@ check_result check_images(const grading_context& context) {
     if (!want.ok) throw grader_error("the reference failed to render: " + want.problem);
     const task_reply got = context.student.run(task::frames, request.data());
     if (!got.ok) {
-        if (got.status == reply_status::shader_error) {
-            task_reply shader = got;
-            shader.problem = "the shader does not compile or link (see stage 3)";
-            return errored(result, shader);
-        }
+        if (got.status == reply_status::shader_error)
+            return errored(result, got, "the shader does not compile or link (see stage 3)");
         return errored(result, got);
     }
     const std::size_t frame_bytes = static_cast<std::size_t>(w) * h * 4;
     if (got.payload.size() != frame_bytes * times.size()) {
-        task_reply bad = got;
-        bad.problem = "sent images of the wrong size";
-        return errored(result, bad);
+        return errored(result, got, "sent images of the wrong size");
     }
 
     const std::filesystem::path dir = context.out_dir / "images";

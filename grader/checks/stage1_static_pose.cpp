@@ -103,9 +103,7 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
     try {
         got = read_globals(reply.payload, poses.size());
     } catch (const wire_error& e) {
-        task_reply bad = reply;
-        bad.problem = std::string("sent a malformed reply: ") + e.what();
-        return errored(result, bad);
+        return errored(result, reply, std::string("sent a malformed reply: ") + e.what());
     }
 
     const float tolerance = context.config.tolerance.bone_matrix;

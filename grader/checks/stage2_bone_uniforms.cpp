@@ -76,9 +76,7 @@ check_result check_stage2(const grading_context& context) {
     try {
         r = read_reply(reply.payload);
     } catch (const wire_error& e) {
-        task_reply bad = reply;
-        bad.problem = std::string("sent a malformed reply: ") + e.what();
-        return errored(result, bad);
+        return errored(result, reply, std::string("sent a malformed reply: ") + e.what());
     }
     const float tol = context.config.tolerance.uniform_value;
     const char* names[3] = {"bone_rotation", "bone_translation", "bone_scale"};

@@ -113,13 +113,7 @@ check_result check_stage3(const grading_context& context,
         if (reply.status == reply_status::shader_error) {
             result.outcome = verdict::error;
             result.diagnosis = "the shader does not compile or link";
-            std::string line;
-            for (char c : reply.problem + "\n")
-                if (c == '\n') {
-                    if (!line.empty() && result.details.size() < 8) result.details.push_back(line);
-                    line.clear();
-                } else
-                    line += c;
+            result.details = log_lines(reply.problem, 8);
             return result;
         }
         return errored(result, reply);
@@ -128,9 +122,7 @@ check_result check_stage3(const grading_context& context,
     try {
         got = read_frames(reply.payload, reference_globals.size(), vertices);
     } catch (const wire_error& e) {
-        task_reply bad = reply;
-        bad.problem = std::string("sent a malformed reply: ") + e.what();
-        return errored(result, bad);
+        return errored(result, reply, std::string("sent a malformed reply: ") + e.what());
     }
 
     const float pos_tol = context.config.tolerance.vertex_position,

@@ -154,9 +154,7 @@ check_result check_stage4(const grading_context& context) {
         for (std::size_t i = 0; i < cases.size(); ++i) poses.push_back(in.pose());
         in.expect_end();
     } catch (const wire_error& e) {
-        task_reply bad = got_choice;
-        bad.problem = std::string("sent a malformed reply: ") + e.what();
-        return errored(result, bad);
+        return errored(result, got_choice, std::string("sent a malformed reply: ") + e.what());
     }
 
     bool stub_choice = true, stub_interp = true;

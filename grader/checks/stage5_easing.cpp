@@ -29,9 +29,7 @@ check_result check_stage5(const grading_context& context) {
             expected.push_back(e.f32()), actual.push_back(a.f32());
         a.expect_end();
     } catch (const wire_error& e) {
-        task_reply bad = got;
-        bad.problem = std::string("sent a malformed reply: ") + e.what();
-        return errored(result, bad);
+        return errored(result, got, std::string("sent a malformed reply: ") + e.what());
     }
 
     const float tol = context.config.tolerance.easing;

@@ -23,13 +23,7 @@ check_result not_compiled(const grading_context& context, const char* id, const 
     check_result r = start_check(context, id, title);
     r.outcome = verdict::error;
     r.diagnosis = "stages.cpp does not compile";
-    std::string line;
-    for (char c : build.log + "\n")
-        if (c == '\n') {
-            if (line.find("error") != std::string::npos && r.details.size() < 6) r.details.push_back(line);
-            line.clear();
-        } else
-            line += c;
+    r.details = log_lines(build.log, 6, "error");
     if (r.details.empty() && !build.log.empty()) r.details.push_back(build.log.substr(0, 400));
     return r;
 }

@@ -46,7 +46,8 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
 
 [[noreturn]] void exec_child(char* const* argv, char* const* envp, const std::filesystem::path& work_dir,
                              const process_limits& limits, int in_fd, int out_fd, int reply_fd) {
-    setpgid(0, 0); // its own process group, so that a timeout kills whatever it forked too
+    setpgid(0, 0);            // its own process group, so that a timeout kills whatever it forked too
+    signal(SIGPIPE, SIG_DFL); // the grader ignores it (see run_child); the child gets the usual default
     dup2(in_fd, STDIN_FILENO);
     dup2(out_fd, STDOUT_FILENO);
     dup2(out_fd, STDERR_FILENO);
@@ -67,6 +68,11 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
 child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
                         const std::filesystem::path& work_dir, const process_limits& limits,
                         const std::vector<std::string>& environment) {
+    // A child that dies before reading its input (a missing function stops it at start-up) closes
+    // the pipe we are writing to: that must be an error of the write, not a SIGPIPE that kills
+    // the grader.
+    static const bool sigpipe_ignored = (signal(SIGPIPE, SIG_IGN), true);
+    (void)sigpipe_ignored;
     child_outcome outcome;
     const std::vector<std::string> env = child_environment(environment);
     const std::vector<char*> argv_pointers = pointers(argv), env_pointers = pointers(env);

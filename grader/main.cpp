@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
                                                                                      : some_failed;
 
         request.work = args.folder.empty() ? grader::working_tree_submission(source)
-                                           : grader::find_submission(args.folder);
+                                           : grader::find_submission(args.folder, args.out);
         const grader::grade_report report = grader::grade(request);
         grader::write_console(std::cout, report, args.colour);
         grader::write_reports(report, args.out);

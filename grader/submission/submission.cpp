@@ -18,7 +18,7 @@ fs::path required(const fs::path& folder, const char* name) {
 
 } // namespace
 
-submission find_submission(const fs::path& folder) {
+submission find_submission(const fs::path& folder, const fs::path& reports) {
     std::error_code error;
     if (!fs::is_directory(folder, error)) throw grader_error(folder.string() + ": not a folder");
     submission s{folder, required(folder, stages_file), required(folder, shader_file), {}};
@@ -27,7 +27,10 @@ submission find_submission(const fs::path& folder) {
              fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, error);
          it != fs::recursive_directory_iterator(); it.increment(error)) {
         if (error) break;
-        if (it->is_directory(error)) continue;
+        if (it->is_directory(error)) {
+            if (!reports.empty() && fs::equivalent(it->path(), reports, error)) it.disable_recursion_pending();
+            continue;
+        }
         const fs::path relative = fs::relative(it->path(), folder, error);
         if (relative != stages_file && relative != shader_file)
             s.ignored_files.push_back(relative.generic_string());

@@ -25,7 +25,8 @@ struct submission {
 };
 
 // A folder with stages.cpp and skinning.vert. Throws grader_error naming what is missing.
-submission find_submission(const std::filesystem::path& folder);
+// `reports` (the grader's --out folder) is left out of the ignored files when it lies inside.
+submission find_submission(const std::filesystem::path& folder, const std::filesystem::path& reports = {});
 
 // The student's working tree of the project: student/stages.cpp and shaders/skinning.vert.
 submission working_tree_submission(const std::filesystem::path& source_dir);

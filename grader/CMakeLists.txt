@@ -65,6 +65,7 @@ add_library(grader_core STATIC
   checks/stage5_easing.cpp
   runner/wire.cpp
   sandbox/child_process.cpp
+  sandbox/sandbox.cpp
   submission/build_stages.cpp
   submission/submission.cpp
 )

@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev    # the grader's config and reports
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth            # the window test runs under a virtual X server
+  bubblewrap            # the grader confines student code with it
   libxml2-utils         # xmllint: the tests check the JUnit report is well-formed XML
 )
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace {
@@ -28,8 +29,36 @@ std::string read(const fs::path& file) {
     return text.str();
 }
 
+// One mutant per kind of crash and stage function: the crash put first in the function.
+json crash_mutants(const json& all) {
+    json result = json::array();
+    for (const json& crash : all["crashes"])
+        for (const auto& [stage, anchor] : all["stage_functions"].items()) {
+            const std::string kind = crash["kind"];
+            json edits = json::array();
+            edits.push_back({{"file", "stages.cpp"},
+                             {"from", "#include <cmath>\n"},
+                             {"to", "#include <cmath>\n#include <cstdlib>\n#include <exception>\n"
+                                    "#include <stdexcept>\n\n" +
+                                        crash.value("prelude", std::string())}});
+            edits.push_back({{"file", "stages.cpp"},
+                             {"from", anchor},
+                             {"to", crash["code"].get<std::string>() + anchor.get<std::string>()}});
+            result.push_back({{"name", kind + "_in_" + stage},
+                              {"stage", stage},
+                              {"verdict", "error"},
+                              {"diagnosis", crash["diagnosis"]},
+                              {"edits", edits}});
+        }
+    return result;
+}
+
 const json& cases() {
-    static const json all = json::parse(read(source_dir / "tests/submissions/mutants.json"));
+    static const json all = [] {
+        json c = json::parse(read(source_dir / "tests/submissions/mutants.json"));
+        for (json& m : crash_mutants(c)) c["mutants"].push_back(std::move(m));
+        return c;
+    }();
     return all;
 }
 
@@ -57,6 +86,8 @@ fs::path fresh_dir(const std::string& name) {
 fs::path make_submission(const json& c, const fs::path& dir) {
     std::map<std::string, std::string> files{{"stages.cpp", read(source_dir / "reference/stages.cpp")},
                                              {"skinning.vert", read(source_dir / "reference/skinning.vert")}};
+    const json replaced = c.value("replace", json::object()), extra = c.value("extra_files", json::object());
+    for (const auto& [name, text] : replaced.items()) files.at(name) = text;
     for (const json& edit : c["edits"]) {
         std::string& text = files.at(edit["file"]);
         const std::string from = edit["from"], to = edit["to"];
@@ -69,6 +100,10 @@ fs::path make_submission(const json& c, const fs::path& dir) {
     const fs::path folder = dir / "submission";
     fs::create_directories(folder);
     for (const auto& [name, text] : files) std::ofstream(folder / name, std::ios::binary) << text;
+    for (const auto& [name, text] : extra.items()) {
+        fs::create_directories((folder / name).parent_path());
+        std::ofstream(folder / name, std::ios::binary) << text.get<std::string>();
+    }
     return folder;
 }
 
@@ -102,13 +137,46 @@ const json& check(const json& report, const std::string& id) {
 
 const std::vector<std::string> stage_ids{"stage1", "stage2", "stage3", "stage4", "stage5"};
 
+bool protected_by(const json& report, const std::string& protection) {
+    for (const json& line : report.value("protections", json::array()))
+        if (line.get<std::string>().rfind(protection + ":", 0) == 0) return true;
+    return false;
+}
+
+// The project files a case names as `untouched`, read before it is graded.
+std::map<std::string, std::string> snapshot(const json& c) {
+    std::map<std::string, std::string> files;
+    for (const json& name : c.value("untouched", json::array()))
+        files[name] = read(source_dir / name.get<std::string>());
+    return files;
+}
+
+// What a case expects of the grading besides verdicts: files left alone, extra files listed.
+void expect_no_side_effects(const json& c, const std::map<std::string, std::string>& before,
+                            const graded& g) {
+    for (const auto& [name, text] : before)
+        EXPECT_EQ(read(source_dir / name), text) << name << " was changed by grading " << c["name"];
+    for (const json& name : c.value("absent", json::array()))
+        EXPECT_FALSE(fs::exists(source_dir / name.get<std::string>()))
+            << name << " was written by " << c["name"];
+    if (c.contains("ignored_files")) {
+        EXPECT_EQ(g.report["ignored_files"], c["ignored_files"]) << g.output;
+    }
+}
+
 class Mutant : public testing::TestWithParam<std::string> {};
 
 TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
     const json& c = find("mutants", GetParam());
     const fs::path dir = fresh_dir(GetParam());
+    const auto before = snapshot(c);
     const graded g = grade(make_submission(c, dir), dir, c.value("config", json()));
+    if (c.contains("needs") && !protected_by(g.report, c["needs"])) {
+        GTEST_SKIP() << GetParam() << " needs " << c["needs"]
+                     << ", not in force here: " << g.report["protections"];
+    }
     ASSERT_EQ(g.exit_code, 1) << g.output;
+    expect_no_side_effects(c, before, g);
     const std::vector<std::string> failing = c.contains("stages")
                                                  ? c["stages"].get<std::vector<std::string>>()
                                                  : std::vector<std::string>{c["stage"]};
@@ -129,20 +197,28 @@ TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Submissions, Mutant, testing::ValuesIn(names("mutants")));
+// Named by the case, so that ctest and a failure say which submission it was.
+std::string case_name(const testing::TestParamInfo<std::string>& info) {
+    return info.param;
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, Mutant, testing::ValuesIn(names("mutants")), case_name);
 
 class CorrectVariant : public testing::TestWithParam<std::string> {};
 
 TEST_P(CorrectVariant, GetsFullMarks) {
+    const json& c = find("correct", GetParam());
     const fs::path dir = fresh_dir(GetParam());
-    const graded g = grade(make_submission(find("correct", GetParam()), dir), dir);
+    const auto before = snapshot(c);
+    const graded g = grade(make_submission(c, dir), dir);
     EXPECT_EQ(g.exit_code, 0) << g.output;
+    expect_no_side_effects(c, before, g);
     EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
     for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
     if (!HasFailure()) fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariant, testing::ValuesIn(names("correct")));
+INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariant, testing::ValuesIn(names("correct")), case_name);
 
 TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path dir = fresh_dir("skeleton");

@@ -71,6 +71,7 @@ grade_report sample_report() {
                         {"```` four backticks", "line\r\nwith crlf"}});
     r.checks.push_back({"stage5", "Stage 5. Easing", 9.5, 20, verdict::fail, long_diagnosis, {}});
     r.ignored_files = {"notes.txt", "helper|x.cpp"};
+    r.protections = {"its own process group", "no bubblewrap (bubblewrap is not installed)"};
     return r;
 }
 
@@ -182,7 +183,7 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     std::vector<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.push_back(key);
     EXPECT_THAT(keys, ElementsAre("schema", "submission", "points", "max_points", "passed", "checks",
-                                  "ignored_files"));
+                                  "ignored_files", "protections"));
     EXPECT_EQ(j["schema"], "skinning-grader-report/1");
     EXPECT_EQ(j["submission"], "submissions/ivan <ivanov>");
     EXPECT_TRUE(j["points"].is_number_integer());
@@ -190,6 +191,8 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     EXPECT_EQ(j["max_points"], 100);
     EXPECT_EQ(j["passed"], false);
     EXPECT_EQ(j["ignored_files"], nlohmann::json::array({"notes.txt", "helper|x.cpp"}));
+    EXPECT_EQ(j["protections"], nlohmann::json::array({"its own process group",
+                                                       "no bubblewrap (bubblewrap is not installed)"}));
 
     ASSERT_EQ(j["checks"].size(), 5u);
     const auto& c = j["checks"][1];
@@ -358,6 +361,14 @@ TEST(MarkdownReport, HasOneTableRowPerCheckWithEscapedPipes) {
         HasSubstr("bone\\_rotation\\[3\\] \\| is \\<wrong\\> \\& \"odd\" 'quoted' \\`code\\` second line"));
     EXPECT_THAT(rows[3], HasSubstr("| 12.5/20 |"));
     EXPECT_THAT(md, HasSubstr("helper\\|x.cpp"));
+}
+
+TEST(MarkdownReport, EndsWithWhatConfinedTheStudentsCode) {
+    const std::string md = grader::to_markdown(sample_report());
+    const std::string end = "\n**Student code ran with:**\n- its own process group\n"
+                            "- no bubblewrap (bubblewrap is not installed)\n";
+    ASSERT_GE(md.size(), end.size());
+    EXPECT_EQ(md.substr(md.size() - end.size()), end);
 }
 
 TEST(MarkdownReport, FailingChecksGetSectionsWithFencesLongerThanTheirBackticks) {

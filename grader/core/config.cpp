@@ -52,17 +52,20 @@ class section {
 void read_limits(section s, process_limits& l) {
     double memory_mib = static_cast<double>(l.memory_bytes >> 20),
            file_mib = static_cast<double>(l.file_bytes >> 20),
-           output_kib = static_cast<double>(l.output_bytes >> 10);
+           output_kib = static_cast<double>(l.output_bytes >> 10),
+           output_total_mib = static_cast<double>(l.output_total_bytes >> 20);
     s.read("wall_seconds", l.wall_seconds);
     s.read("cpu_seconds", l.cpu_seconds);
     s.read("memory_mib", memory_mib);
     s.read("processes", l.processes);
     s.read("file_mib", file_mib);
     s.read("output_kib", output_kib);
+    s.read("output_total_mib", output_total_mib);
     s.finish();
     l.memory_bytes = static_cast<std::size_t>(memory_mib) << 20;
     l.file_bytes = static_cast<std::size_t>(file_mib) << 20;
     l.output_bytes = static_cast<std::size_t>(output_kib) << 10;
+    l.output_total_bytes = static_cast<std::size_t>(output_total_mib) << 20;
 }
 
 } // namespace
@@ -101,6 +104,10 @@ grader_config load_config(const std::filesystem::path& file) {
     t.finish();
     read_limits(root.sub("stage_limits"), c.stage_limits);
     read_limits(root.sub("compile_limits"), c.compile_limits);
+    section box = root.sub("sandbox");
+    box.read("bubblewrap", c.sandbox.bubblewrap);
+    box.read("first_user_id", c.sandbox.first_user_id);
+    box.finish();
     root.finish();
     if (c.image_width < 16 || c.image_height < 16 || c.image_width > 4096 || c.image_height > 4096)
         throw grader_error(file.string() + ": image_width and image_height must be within 16..4096");

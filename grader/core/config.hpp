@@ -4,6 +4,7 @@
 // (grader/config/default.json lists them all, with their meaning in grader/README.md).
 
 #include "sandbox/child_process.hpp"
+#include "sandbox/sandbox.hpp"
 
 #include <filesystem>
 #include <map>
@@ -37,7 +38,14 @@ struct grader_config {
     int image_width = 192, image_height = 192;
     tolerances tolerance;
     process_limits stage_limits; // each stage's child process
-    process_limits compile_limits{60.0, 60, 2048u << 20, 256, 256u << 20, 256u << 10, 0};
+    process_limits compile_limits{.wall_seconds = 60.0,
+                                  .cpu_seconds = 60,
+                                  .memory_bytes = 2048u << 20,
+                                  .processes = 256,
+                                  .file_bytes = 256u << 20,
+                                  .output_bytes = 256u << 10,
+                                  .reply_bytes = 0};
+    sandbox_settings sandbox;
 };
 
 // Reads a JSON config over the defaults; throws grader_error naming the file and the key for an

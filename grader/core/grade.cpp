@@ -88,23 +88,30 @@ grade_report grade(const grade_request& request) {
     }();
     const grader_config& config = request.config;
     process_limits stage_limits = config.stage_limits;
-    process_limits compile_limits = config.compile_limits;
-    if (request.recipe.sanitized)
-        stage_limits.memory_bytes = compile_limits.memory_bytes = 0; // sanitizers reserve terabytes
+    stage_limits.sanitized = request.recipe.sanitized; // the runner is; the compiler never is
+    const sandbox box(config.sandbox);
+    // Children reach their own files in the cache by name, and list nothing there.
+    std::filesystem::create_directories(request.cache_dir);
+    std::filesystem::permissions(request.cache_dir, std::filesystem::perms(0711));
 
     const stages_build build =
-        build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, compile_limits);
+        build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, config.compile_limits, box);
     // The children's working folders: scratch space of this run, not part of the reports.
     const std::filesystem::path work = request.cache_dir / ("work-" + std::to_string(::getpid()));
+    // The student's shader, copied where the children's user may read it (the submission's own
+    // folder may be private to the grader's user).
+    const std::filesystem::path shader = work / "submission" / shader_file;
+    std::filesystem::create_directories(shader.parent_path());
+    std::filesystem::copy_file(request.work.vertex_shader, shader,
+                               std::filesystem::copy_options::overwrite_existing);
     const std::filesystem::path reference_shader = request.recipe.source_dir / "reference/skinning.vert";
     task_runner reference(request.recipe, request.recipe.reference_library_dir, reference_shader,
-                          request.model_dir, work / "reference", stage_limits);
+                          request.model_dir, work / "reference", stage_limits, box);
     reference.cache_replies(request.cache_dir / "reference-replies", reference_salt(request));
-    const task_runner student(request.recipe, build.library_dir, request.work.vertex_shader,
-                              request.model_dir, work / "student", stage_limits);
-    const task_runner student_shader(request.recipe, request.recipe.reference_library_dir,
-                                     request.work.vertex_shader, request.model_dir, work / "student-shader",
-                                     stage_limits);
+    const task_runner student(request.recipe, build.library_dir, shader, request.model_dir, work / "student",
+                              stage_limits, box);
+    const task_runner student_shader(request.recipe, request.recipe.reference_library_dir, shader,
+                                     request.model_dir, work / "student-shader", stage_limits, box);
     const grading_context context{config, human, student, reference, student_shader, request.out_dir};
     const auto reference_globals = reference_compositions(context);
 
@@ -139,6 +146,7 @@ grade_report grade(const grade_request& request) {
     grade_report report;
     report.submission = request.work.folder.string();
     report.ignored_files = request.work.ignored_files;
+    report.protections = box.protections();
     report.checks = std::move(checks);
     return report;
 }

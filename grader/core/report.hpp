@@ -30,6 +30,7 @@ struct grade_report {
     std::string submission; // the folder graded, as given
     std::vector<check_result> checks;
     std::vector<std::string> ignored_files; // files in the submission folder that were not used
+    std::vector<std::string> protections;   // what confined the student's code (sandbox.hpp)
     double points() const;
     double max_points() const;
     bool all_passed() const;

@@ -15,9 +15,9 @@ namespace grader {
 
 task_runner::task_runner(const build_recipe& recipe, std::filesystem::path library_dir,
                          std::filesystem::path vertex_shader, std::filesystem::path model_dir,
-                         std::filesystem::path work_dir, process_limits limits)
+                         std::filesystem::path work_dir, process_limits limits, const sandbox& box)
     : recipe_(recipe), library_dir_(std::move(library_dir)), vertex_shader_(std::move(vertex_shader)),
-      model_dir_(std::move(model_dir)), work_dir_(std::move(work_dir)), limits_(limits) {
+      model_dir_(std::move(model_dir)), work_dir_(std::move(work_dir)), limits_(limits), sandbox_(box) {
     std::filesystem::create_directories(work_dir_);
 }
 
@@ -54,10 +54,46 @@ std::string library_path(const std::filesystem::path& dir) {
 
 // In sanitizer builds: a crash must end the child with its signal, as it does in a normal build,
 // not with AddressSanitizer's report and exit code 1; and a student's leak is not an error.
-std::string sanitizer_options() {
+// AddressSanitizer reserves terabytes of address space, so there the memory limit is its own
+// limit on resident memory instead of RLIMIT_AS.
+std::string sanitizer_options(const process_limits& limits) {
     const char* existing = std::getenv("ASAN_OPTIONS");
     return std::string(existing && *existing ? std::string(existing) + ":" : "") +
-           "handle_segv=0:handle_sigbus=0:handle_sigfpe=0:handle_abort=0:detect_leaks=0";
+           "handle_segv=0:handle_sigbus=0:handle_sigfpe=0:handle_abort=0:detect_leaks=0:hard_rss_limit_mb=" +
+           std::to_string(limits.memory_bytes >> 20);
+}
+
+std::string memory_limit_text(const process_limits& limits) {
+    return "ran out of memory (limit " + std::to_string(limits.memory_bytes >> 20) + " MiB)";
+}
+
+// An empty folder for one child, made before it starts and removed after it ends.
+struct fresh_folder {
+    std::filesystem::path path;
+    explicit fresh_folder(const std::filesystem::path& parent) {
+        std::string pattern = (parent / "child-XXXXXX").string();
+        if (!mkdtemp(pattern.data())) throw std::runtime_error(parent.string() + ": cannot make a folder");
+        path = pattern;
+    }
+    ~fresh_folder() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+};
+
+// Why a child that exited on its own sent no reply. The only place where what it printed is read:
+// the dynamic linker's and AddressSanitizer's words, to name the cause.
+std::string no_reply_problem(const child_outcome& outcome, const process_limits& limits) {
+    const std::string undefined = "undefined symbol: ";
+    if (const auto at = outcome.output.find(undefined); at != std::string::npos) {
+        const auto end = outcome.output.find_first_of("\n(", at);
+        return "a function is missing: " +
+               outcome.output.substr(at + undefined.size(), end - at - undefined.size());
+    }
+    if (outcome.output.find("hard rss limit exhausted") != std::string::npos)
+        return memory_limit_text(limits);
+    return "ended (exit code " + std::to_string(outcome.exit_code) +
+           ") before the stage finished: exit() or _exit() called?";
 }
 
 std::string seconds_text(double s) {
@@ -72,6 +108,8 @@ void task_runner::cache_replies(std::filesystem::path dir, std::string salt) {
     cache_dir_ = std::move(dir);
     cache_salt_ = std::move(salt);
     std::filesystem::create_directories(cache_dir_);
+    // The reference's answers, for the grader's eyes only: student code runs as another user.
+    std::filesystem::permissions(cache_dir_, std::filesystem::perms::owner_all);
 }
 
 task_reply task_runner::run(task t, const std::string& request) const {
@@ -103,9 +141,17 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
                                         model_dir_.string(), vertex_shader_.string(),
                                         recipe_.source_dir.string()};
     // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
-    const child_outcome outcome = run_child(argv, request, work_dir_, limits_,
+    const fresh_folder folder(work_dir_);
+    // All the runner reads: itself, the stages, the model, the shaders (the student's may lie
+    // anywhere; the others are in the project).
+    const confinement jail = sandbox_.confine(folder.path, {recipe_.runner, library_dir_, model_dir_,
+                                                            vertex_shader_, recipe_.source_dir / "shaders",
+                                                            recipe_.source_dir / "grader/shaders"});
+    // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
+    const child_outcome outcome = run_child(argv, request, folder.path, limits_,
                                             {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1",
-                                             "ASAN_OPTIONS=" + sanitizer_options()});
+                                             "ASAN_OPTIONS=" + sanitizer_options(limits_)},
+                                            jail);
     if (std::getenv("GRADER_TIMING"))
         std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t),
                      library_dir_.filename().c_str(), outcome.seconds);
@@ -119,6 +165,11 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
         reply.problem = "timed out after " + seconds_text(limits_.wall_seconds) + " s (an endless loop?)";
         return reply;
     }
+    if (outcome.printed_too_much) {
+        reply.problem =
+            "killed: printed more than " + std::to_string(limits_.output_total_bytes >> 20) + " MiB";
+        return reply;
+    }
     if (outcome.reply_too_long) {
         reply.problem = "sent a reply longer than the grader accepts";
         return reply;
@@ -127,18 +178,10 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
         reply.problem = describe_signal(outcome.signal);
         return reply;
     }
-    const std::string undefined = "undefined symbol: ";
-    if (const auto at = outcome.output.find(undefined); at != std::string::npos) {
-        const auto end = outcome.output.find_first_of("\n(", at);
-        reply.problem = "a function is missing: " +
-                        outcome.output.substr(at + undefined.size(), end - at - undefined.size());
-        return reply;
-    }
     try {
         wire_reader in(outcome.reply);
         if (outcome.reply.empty() || in.u32() != reply_magic) {
-            reply.problem = "ended (exit code " + std::to_string(outcome.exit_code) +
-                            ") before the stage finished: exit() or _exit() called?";
+            reply.problem = no_reply_problem(outcome, limits_);
             return reply;
         }
         reply.status = static_cast<reply_status>(in.u32());
@@ -149,10 +192,8 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
     }
     reply.ok = reply.status == reply_status::ok;
     // The runner reports an allocation that the memory limit refused as the exception it is.
-    if (reply.status == reply_status::exception && reply.payload.find("bad_alloc") != std::string::npos &&
-        limits_.memory_bytes > 0)
-        reply.payload = "ran out of memory (limit " + std::to_string(limits_.memory_bytes >> 20) +
-                        " MiB): " + reply.payload;
+    if (reply.status == reply_status::exception && reply.payload.find("bad_alloc") != std::string::npos)
+        reply.payload = memory_limit_text(limits_) + ": " + reply.payload;
     if (!reply.ok) reply.problem = reply.payload, reply.payload.clear();
     return reply;
 }

@@ -5,6 +5,7 @@
 
 #include "runner/protocol.hpp"
 #include "sandbox/child_process.hpp"
+#include "sandbox/sandbox.hpp"
 #include "submission/build_stages.hpp"
 
 #include <filesystem>
@@ -24,9 +25,10 @@ struct task_reply {
 class task_runner {
   public:
     // `library_dir` holds the libstages.so to run; `vertex_shader` is the skinning shader to use.
+    // Each child gets an empty folder of its own in `work_dir`, removed when it ends.
     task_runner(const build_recipe& recipe, std::filesystem::path library_dir,
                 std::filesystem::path vertex_shader, std::filesystem::path model_dir,
-                std::filesystem::path work_dir, process_limits limits);
+                std::filesystem::path work_dir, process_limits limits, const sandbox& box);
 
     task_reply run(task t, const std::string& request) const;
 
@@ -39,6 +41,7 @@ class task_runner {
     const build_recipe& recipe_;
     std::filesystem::path library_dir_, vertex_shader_, model_dir_, work_dir_;
     process_limits limits_;
+    const sandbox& sandbox_;
     std::filesystem::path cache_dir_;
     std::string cache_salt_;
 };

@@ -61,6 +61,7 @@ std::string to_json(const grade_report& report) {
     j["checks"] = json::array();
     for (const check_result& check : report.checks) j["checks"].push_back(check_json(check));
     j["ignored_files"] = text_list(report.ignored_files);
+    j["protections"] = text_list(report.protections);
     // The text is already valid UTF-8; `replace` only makes sure dump can never throw on it.
     return j.dump(2, ' ', false, json::error_handler_t::replace) + '\n';
 }

@@ -79,6 +79,14 @@ std::string ignored_files(const grade_report& report) {
     return md + "\n";
 }
 
+// Whoever reads the grade may want to know how far the student's code was confined.
+std::string protections(const grade_report& report) {
+    if (report.protections.empty()) return {};
+    std::string md = "\n**Student code ran with:**\n";
+    for (const std::string& line : report.protections) md += "- " + inline_text(line) + "\n";
+    return md;
+}
+
 } // namespace
 
 std::string to_markdown(const grade_report& report) {
@@ -89,6 +97,7 @@ std::string to_markdown(const grade_report& report) {
     md += ignored_files(report);
     for (const check_result& c : report.checks)
         if (c.outcome != verdict::pass) md += failing_section(c);
+    md += protections(report);
     return md;
 }
 

@@ -93,8 +93,13 @@ std::string skinning(const task_context& context, wire_reader& in) {
     try {
         const std::string source = fw::read_text_file(context.vertex_shader);
         const std::string name = context.vertex_shader.filename().string();
-        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name)}, name,
-                                   fw::capture_varyings);
+        // Linked with the course's fragment shader, as the program draws it: its outputs must
+        // match what the fragment shader reads.
+        const std::filesystem::path fragment = context.source_dir / "shaders/shading.frag";
+        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name),
+                                    fw::compile_shader(GL_FRAGMENT_SHADER, fw::read_text_file(fragment),
+                                                       fragment.filename().string())},
+                                   name, fw::capture_varyings);
     } catch (const std::exception& e) {
         throw shader_failure(e.what());
     }

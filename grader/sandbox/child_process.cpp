@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -44,9 +45,19 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
     return result;
 }
 
+// Another user for the child. Raw system calls: glibc's setuid() would change the user of every
+// thread of the process, and after vfork those threads are the grader's.
+bool switch_user(int user_id) {
+    const long id = user_id;
+    return syscall(SYS_setgroups, 0, nullptr) == 0 && syscall(SYS_setresgid, id, id, id) == 0 &&
+           syscall(SYS_setresuid, id, id, id) == 0;
+}
+
 [[noreturn]] void exec_child(char* const* argv, char* const* envp, const std::filesystem::path& work_dir,
-                             const process_limits& limits, int in_fd, int out_fd, int reply_fd) {
-    setpgid(0, 0);            // its own process group, so that a timeout kills whatever it forked too
+                             const process_limits& limits, int user_id, int in_fd, int out_fd, int reply_fd) {
+    // Its own session and process group: a timeout kills whatever it forked too, and it has no
+    // terminal to type into.
+    setsid();
     signal(SIGPIPE, SIG_DFL); // the grader ignores it (see run_child); the child gets the usual default
     dup2(in_fd, STDIN_FILENO);
     dup2(out_fd, STDOUT_FILENO);
@@ -54,9 +65,17 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
     dup2(reply_fd, grader::reply_fd);
     for (int fd = grader::reply_fd + 1; fd < 1024; ++fd) close(fd);
     if (chdir(work_dir.c_str()) != 0) _exit(126);
+    if (user_id >= 0) {
+        if (!switch_user(user_id)) _exit(126);
+        // Whatever an earlier child left running as this user (one that escaped its process
+        // group): the user is leased to this child alone now.
+        syscall(SYS_kill, -1, SIGKILL);
+    }
     set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds));
-    if (limits.memory_bytes > 0) set_limit(RLIMIT_AS, limits.memory_bytes);
-    set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
+    if (limits.memory_bytes > 0 && !limits.sanitized) set_limit(RLIMIT_AS, limits.memory_bytes);
+    // RLIMIT_NPROC counts every process of the user: only a user of the child's own makes it a
+    // limit of the child (for the grader's own user it could be below what its desktop runs).
+    if (user_id >= 0) set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
     set_limit(RLIMIT_FSIZE, limits.file_bytes);
     set_limit(RLIMIT_CORE, 0);
     execve(argv[0], argv, envp);
@@ -67,7 +86,7 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
 
 child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
                         const std::filesystem::path& work_dir, const process_limits& limits,
-                        const std::vector<std::string>& environment) {
+                        const std::vector<std::string>& environment, const confinement& jail) {
     // A child that dies before reading its input (a missing function stops it at start-up) closes
     // the pipe we are writing to: that must be an error of the write, not a SIGPIPE that kills
     // the grader.
@@ -75,7 +94,14 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     (void)sigpipe_ignored;
     child_outcome outcome;
     const std::vector<std::string> env = child_environment(environment);
-    const std::vector<char*> argv_pointers = pointers(argv), env_pointers = pointers(env);
+    std::vector<std::string> command = jail.wrapper;
+    command.insert(command.end(), argv.begin(), argv.end());
+    const std::vector<char*> argv_pointers = pointers(command), env_pointers = pointers(env);
+    if (jail.user_id >= 0 && chown(work_dir.c_str(), jail.user_id, jail.user_id) != 0) {
+        outcome.output = "cannot hand " + work_dir.string() + " to uid " + std::to_string(jail.user_id) +
+                         ": " + std::strerror(errno);
+        return outcome;
+    }
     int in_pipe[2], out_pipe[2], reply_pipe[2];
     if (pipe2(in_pipe, O_CLOEXEC) != 0 || pipe2(out_pipe, O_CLOEXEC) != 0 ||
         pipe2(reply_pipe, O_CLOEXEC) != 0) {
@@ -92,9 +118,10 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
         return outcome;
     }
     if (pid == 0)
-        exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, in_pipe[0], out_pipe[1],
-                   reply_pipe[1]);
-    setpgid(pid, pid); // also here: whichever of the two runs first, the group exists before a kill
+        exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, jail.user_id, in_pipe[0],
+                   out_pipe[1], reply_pipe[1]);
+    // vfork returns once the child has called exec (or _exit): its setsid() has happened, and
+    // kill(-pid) reaches its group.
     outcome.started = true;
     close(in_pipe[0]), close(out_pipe[1]), close(reply_pipe[1]);
 
@@ -131,6 +158,11 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
                 const std::size_t room =
                     limits.output_bytes - std::min(limits.output_bytes, outcome.output.size());
                 outcome.output.append(buffer, std::min(room, static_cast<std::size_t>(n)));
+                if (outcome.output_total > limits.output_total_bytes) {
+                    outcome.printed_too_much = true;
+                    kill(-pid, SIGKILL);
+                    close(out_fd), out_fd = -1;
+                }
             }
         }
         if (rep_fd >= 0 && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) {
@@ -162,6 +194,9 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     }
     kill(-pid, SIGKILL); // whatever it left behind in its group
     if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
+    // bubblewrap ends with 128 + the signal that ended the program inside it.
+    if (!jail.wrapper.empty() && outcome.exit_code > 128 && outcome.exit_code < 128 + NSIG)
+        outcome.signal = outcome.exit_code - 128, outcome.exit_code = -1;
     if (WIFSIGNALED(status)) outcome.signal = WTERMSIG(status);
     outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return outcome;

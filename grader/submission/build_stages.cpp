@@ -4,6 +4,8 @@
 #include "gl/shader.hpp"
 #include "submission/submission.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -57,10 +59,58 @@ std::string cache_key(const std::string& source, const build_recipe& recipe) {
     return f.hex();
 }
 
+// The files a compilation read, from the compiler's make-style dependency file.
+std::vector<fs::path> dependencies(const fs::path& depfile) {
+    std::vector<fs::path> files;
+    std::ifstream in(depfile);
+    std::string word, token;
+    bool target = true;
+    for (char c; in.get(c);) {
+        if (c == '\\' && in.peek() != EOF) {
+            const char next = static_cast<char>(in.get());
+            if (next == ' ')
+                token += ' ';
+            else if (next != '\n')
+                token += c, token += next;
+            continue;
+        }
+        if (!std::isspace(static_cast<unsigned char>(c))) {
+            token += c;
+            continue;
+        }
+        if (token.empty()) continue;
+        if (target)
+            target = token.back() != ':';
+        else
+            files.emplace_back(token);
+        token.clear();
+    }
+    if (!token.empty() && !target) files.emplace_back(token);
+    return files;
+}
+
+bool inside(const fs::path& file, const fs::path& folder) {
+    const fs::path f = fs::weakly_canonical(file), d = fs::weakly_canonical(folder);
+    const auto [end, ignored] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+    return end == d.end();
+}
+
+// A submission is its own two files: including the reference's source (or anything else of the
+// project's but the framework's headers) is not allowed, whether or not the sandbox would hide it.
+std::string foreign_include(const fs::path& scratch, const build_recipe& recipe) {
+    for (const fs::path& file : dependencies(scratch / "stages.d")) {
+        const fs::path full = file.is_absolute() ? file : scratch / file;
+        bool allowed = inside(full, scratch) || inside(full, "/usr");
+        for (const auto& dir : recipe.include_dirs) allowed = allowed || inside(full, dir);
+        if (!allowed) return file.string();
+    }
+    return {};
+}
+
 } // namespace
 
 stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe, const fs::path& cache_dir,
-                          const process_limits& limits) {
+                          const process_limits& limits, const sandbox& box) {
     stages_build result;
     const std::string source = fw::read_text_file(stages_cpp);
     result.library_dir = cache_dir / cache_key(source, recipe);
@@ -80,14 +130,30 @@ stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe
     std::vector<std::string> argv{recipe.compiler};
     argv.insert(argv.end(), recipe.flags.begin(), recipe.flags.end());
     for (const auto& dir : recipe.include_dirs) argv.push_back("-I" + dir);
-    argv.insert(argv.end(), {"-fdiagnostics-color=never", stages_file, "-o", "libstages.so"});
-    const child_outcome compiled = run_child(argv, "", scratch, limits);
+    argv.insert(argv.end(),
+                {"-fdiagnostics-color=never", "-MD", "-MF", "stages.d", stages_file, "-o", "libstages.so"});
+    std::vector<fs::path> visible(recipe.include_dirs.begin(), recipe.include_dirs.end());
+    const confinement jail = box.confine(scratch, visible);
+    const child_outcome compiled = run_child(argv, "", scratch, limits, {}, jail);
     result.seconds = compiled.seconds;
     result.log = compiled.output;
     if (compiled.timed_out)
         result.log += "\nthe compiler was stopped after " + std::to_string(limits.wall_seconds) + " s";
     result.ok = compiled.started && compiled.exit_code == 0 && !compiled.timed_out;
     if (result.ok) {
+        if (const std::string file = foreign_include(scratch, recipe); !file.empty()) {
+            result.ok = false;
+            result.log =
+                "stages.cpp: error: includes " + file +
+                ", which is neither the framework's nor the system's: a submission is its own two files\n" +
+                result.log;
+        }
+    }
+    if (result.ok) {
+        // Ours, not the compiling user's: no later child may change a compiled submission.
+        if (jail.user_id >= 0 && chown((scratch / "libstages.so").c_str(), geteuid(), getegid()) != 0)
+            throw grader_error((scratch / "libstages.so").string() +
+                               ": cannot take it over from the compiler's user");
         // Renamed only when complete: a half-written library never counts as a cache hit.
         fs::create_directories(result.library_dir);
         fs::rename(scratch / "libstages.so", library);

@@ -4,6 +4,7 @@
 // keyed by the source and the flags: grading the same source again does not compile again.
 
 #include "sandbox/child_process.hpp"
+#include "sandbox/sandbox.hpp"
 
 #include <filesystem>
 #include <string>
@@ -32,7 +33,10 @@ struct stages_build {
     double seconds = 0.0;
 };
 
+// The compiler runs confined like student code (a source can include any file it can see), and a
+// source that includes anything but the framework's headers and the system's is refused.
 stages_build build_stages(const std::filesystem::path& stages_cpp, const build_recipe& recipe,
-                          const std::filesystem::path& cache_dir, const process_limits& limits);
+                          const std::filesystem::path& cache_dir, const process_limits& limits,
+                          const sandbox& box);
 
 } // namespace grader

@@ -1,0 +1,158 @@
+#include "sandbox/sandbox.hpp"
+
+#include "sandbox/child_process.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace grader {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr unsigned user_ids = 100; // more than ever run at once on one machine
+
+fs::path find_on_path(const char* program) {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "/usr/bin:/bin");
+    for (std::string dir; std::getline(dirs, dir, ':');)
+        if (!dir.empty() && access((fs::path(dir) / program).c_str(), X_OK) == 0)
+            return fs::path(dir) / program;
+    return {};
+}
+
+// The system folders every program needs, read-only; /bin, /lib and the like are symbolic links
+// into /usr on Debian, and are made so inside too.
+std::vector<std::string> system_view() {
+    std::vector<std::string> args{"--ro-bind", "/usr", "/usr", "--ro-bind", "/etc", "/etc"};
+    for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64"}) {
+        std::error_code error;
+        if (fs::is_symlink(top, error))
+            args.insert(args.end(), {"--symlink", fs::read_symlink(top, error).string(), top});
+        else if (fs::is_directory(top, error))
+            args.insert(args.end(), {"--ro-bind", top, top});
+    }
+    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"});
+    return args;
+}
+
+std::vector<std::string> bubblewrap_command(const fs::path& bwrap, const fs::path& work_dir,
+                                            const std::vector<fs::path>& read_only) {
+    // --unshare-all: no network, its own process tree (a fork loop dies with it), IPC and host
+    // name; --die-with-parent: killing bubblewrap (a timeout) kills everything inside.
+    std::vector<std::string> args{bwrap.string(), "--unshare-all", "--die-with-parent"};
+    const std::vector<std::string> system = system_view();
+    args.insert(args.end(), system.begin(), system.end());
+    for (const fs::path& p : read_only) {
+        const std::string path = fs::absolute(p).lexically_normal().string();
+        args.insert(args.end(), {"--ro-bind", path, path});
+    }
+    const std::string work = fs::absolute(work_dir).lexically_normal().string();
+    args.insert(args.end(), {"--bind", work, work, "--chdir", work, "--"});
+    return args;
+}
+
+// A uid of the children's range held by one child alone, across processes: two graders on one
+// machine (a class graded in parallel, ctest -j) never give two children the same user, whose
+// limit on processes one child's fork loop would use up for the other. A lock file per uid, in a
+// folder of the grader's own user; the lock goes with the file descriptor.
+struct user_lease {
+    int fd = -1;
+    ~user_lease() { close(fd); }
+};
+
+std::shared_ptr<const void> lease_user(unsigned first, int& uid) {
+    static std::atomic<unsigned> next{static_cast<unsigned>(getpid())};
+    const fs::path dir = fs::temp_directory_path() / ("skinning-grader-users-" + std::to_string(geteuid()));
+    fs::create_directories(dir);
+    fs::permissions(dir, fs::perms::owner_all);
+    for (int round = 0; round < 2; ++round)
+        for (unsigned tries = 0; tries < user_ids; ++tries) {
+            const unsigned candidate = first + next++ % user_ids;
+            auto lease = std::make_shared<user_lease>();
+            lease->fd = open((dir / std::to_string(candidate)).c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0600);
+            if (lease->fd < 0) throw std::runtime_error(dir.string() + ": cannot make a lock file");
+            // The first round takes a free one; when all are busy, the second waits for one.
+            if (flock(lease->fd, round == 0 ? LOCK_EX | LOCK_NB : LOCK_EX) == 0) {
+                uid = static_cast<int>(candidate);
+                return lease;
+            }
+        }
+    throw std::runtime_error("no user for a child process is free");
+}
+
+struct machine {
+    fs::path bwrap;
+    std::string problem; // why bubblewrap is not used, when it is not
+};
+
+// Tries bubblewrap once, as the children will run it (as another user when we are root).
+machine probe(unsigned first_user_id) {
+    machine m;
+    m.bwrap = find_on_path("bwrap");
+    if (m.bwrap.empty()) {
+        m.problem = "bubblewrap is not installed";
+        return m;
+    }
+    const fs::path here = fs::temp_directory_path();
+    confinement test;
+    if (geteuid() == 0) test.lease = lease_user(first_user_id, test.user_id);
+    std::vector<std::string> argv = bubblewrap_command(m.bwrap, here, {});
+    argv.push_back("/bin/true");
+    process_limits limits;
+    limits.wall_seconds = 10;
+    const child_outcome outcome = run_child(argv, "", here, limits, {}, test);
+    if (!outcome.started || outcome.exit_code != 0) {
+        std::string first_line = outcome.output.substr(0, outcome.output.find('\n'));
+        m.problem = "bubblewrap cannot start here" + (first_line.empty() ? "" : ": " + first_line);
+        m.bwrap.clear();
+    }
+    return m;
+}
+
+} // namespace
+
+sandbox::sandbox(const sandbox_settings& settings)
+    : own_users_(geteuid() == 0), first_user_id_(settings.first_user_id) {
+    if (!settings.bubblewrap) {
+        bubblewrap_problem_ = "turned off in the config";
+        return;
+    }
+    static const machine found = [&] {
+        machine m = probe(settings.first_user_id);
+        if (!m.problem.empty() && m.problem != "bubblewrap is not installed")
+            std::fprintf(stderr, "grade: %s; student code runs with the limits alone\n", m.problem.c_str());
+        return m;
+    }();
+    bubblewrap_ = !found.bwrap.empty();
+    bubblewrap_problem_ = found.problem;
+    bwrap_ = found.bwrap;
+}
+
+confinement sandbox::confine(const fs::path& work_dir, const std::vector<fs::path>& read_only) const {
+    confinement c;
+    if (own_users_) c.lease = lease_user(first_user_id_, c.user_id);
+    if (bubblewrap_) c.wrapper = bubblewrap_command(bwrap_, work_dir, read_only);
+    return c;
+}
+
+std::vector<std::string> sandbox::protections() const {
+    std::vector<std::string> lines{
+        "its own session and process group, killed as a whole at the wall-clock limit",
+        "limits on CPU time, memory, processes and file size; its output captured and capped"};
+    lines.push_back(own_users_ ? "an unprivileged user of its own (uid " + std::to_string(first_user_id_) +
+                                     " to " + std::to_string(first_user_id_ + user_ids - 1) + ")"
+                               : "the grader's own user (the grader does not run as root)");
+    lines.push_back(bubblewrap_ ? "bubblewrap: no network, its own process tree, the system and the files it "
+                                  "needs read-only, nothing else but its own working folder"
+                                : "no bubblewrap (" + bubblewrap_problem_ + ")");
+    return lines;
+}
+
+} // namespace grader

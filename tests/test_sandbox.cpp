@@ -1,0 +1,114 @@
+// The sandbox around student code, on real programs (/bin/sh and friends) confined as the grader
+// confines the runner: what such a child can see, write, reach and be.
+
+#include "sandbox/sandbox.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path source_dir = SKINNING_SOURCE_DIR;
+
+struct folder {
+    fs::path path;
+    folder() {
+        std::string pattern = (fs::temp_directory_path() / "skinning-sandbox-XXXXXX").string();
+        path = mkdtemp(pattern.data());
+    }
+    ~folder() { fs::remove_all(path); }
+};
+
+const grader::sandbox& box() {
+    static const grader::sandbox the_box(grader::sandbox_settings{});
+    return the_box;
+}
+
+// Runs a shell command confined in `work`, seeing `visible` besides the system.
+grader::child_outcome confined(const std::string& command, const fs::path& work,
+                               const std::vector<fs::path>& visible = {}) {
+    grader::process_limits limits;
+    limits.wall_seconds = 20;
+    return grader::run_child({"/bin/sh", "-c", command}, "", work, limits, {}, box().confine(work, visible));
+}
+
+#define REQUIRE_BUBBLEWRAP()                                                                                 \
+    if (!box().uses_bubblewrap())                                                                            \
+    GTEST_SKIP() << "bubblewrap is not in force here: " << box().protections().back()
+
+TEST(Sandbox, ReportsWhatIsInForce) {
+    const auto lines = box().protections();
+    ASSERT_EQ(lines.size(), 4u);
+    EXPECT_EQ(lines[2].find("an unprivileged user") == 0, geteuid() == 0) << lines[2];
+    EXPECT_EQ(lines[3].rfind("bubblewrap:", 0) == 0, box().uses_bubblewrap()) << lines[3];
+}
+
+TEST(Sandbox, ChildRunsAsAnotherUserWhenTheGraderIsRoot) {
+    if (geteuid() != 0) GTEST_SKIP() << "the grader is not root here";
+    const folder work;
+    const auto outcome = confined("id -u", work.path);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+    const int uid = std::stoi(outcome.output);
+    EXPECT_GE(uid, 61000);
+    EXPECT_LT(uid, 61100);
+}
+
+TEST(Sandbox, ChildSeesNothingOfTheProjectButWhatItIsGiven) {
+    REQUIRE_BUBBLEWRAP();
+    const folder work;
+    EXPECT_NE(confined("cat " + (source_dir / "reference/stages.cpp").string(), work.path).exit_code, 0);
+    EXPECT_NE(confined("ls " + source_dir.string() + "/grader", work.path).exit_code, 0);
+    const auto given =
+        confined("cat " + (source_dir / "README.md").string(), work.path, {source_dir / "README.md"});
+    EXPECT_EQ(given.exit_code, 0) << given.output;
+    // Given read-only.
+    EXPECT_NE(
+        confined("echo x >> " + (source_dir / "README.md").string(), work.path, {source_dir / "README.md"})
+            .exit_code,
+        0);
+}
+
+TEST(Sandbox, ChildWritesOnlyItsOwnFolder) {
+    const folder work, elsewhere;
+    fs::permissions(elsewhere.path, fs::perms(0777)); // even a folder anybody may write to
+    const auto own = confined("echo mine > own.txt", work.path);
+    EXPECT_EQ(own.exit_code, 0) << own.output;
+    EXPECT_TRUE(fs::exists(work.path / "own.txt"));
+    if (!box().uses_bubblewrap()) GTEST_SKIP() << "without bubblewrap a world-writable folder is writable";
+    confined("echo theirs > " + (elsewhere.path / "theirs.txt").string(), work.path);
+    EXPECT_FALSE(fs::exists(elsewhere.path / "theirs.txt"));
+}
+
+TEST(Sandbox, ChildHasNoNetworkOfOurs) {
+    REQUIRE_BUBBLEWRAP();
+    const folder work;
+    const auto outcome = confined("readlink /proc/self/ns/net", work.path);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+    EXPECT_NE(outcome.output, fs::read_symlink("/proc/self/ns/net").string() + "\n");
+    // Not even the loopback device is up inside.
+    EXPECT_EQ(confined("grep -q ' lo:' /proc/net/dev && ! grep -q ' eth' /proc/net/dev", work.path).exit_code,
+              0);
+}
+
+// The shell gives up when fork fails (the process limit) or is killed at the wall clock: either
+// way nothing it started may outlive it.
+TEST(Sandbox, AForkLoopLeavesNothingBehind) {
+    const folder work;
+    grader::process_limits limits;
+    limits.wall_seconds = 2;
+    const auto outcome = grader::run_child({"/bin/sh", "-c", "while :; do sh -c 'sleep 60' & done"}, "",
+                                           work.path, limits, {}, box().confine(work.path, {}));
+    EXPECT_LT(outcome.seconds, 10.0);
+    // Nothing of it is left running: no process of ours sleeps 60 s.
+    usleep(200000);
+    const auto left =
+        grader::run_child({"/bin/sh", "-c", "pgrep -f 'slee[p] 60' || true"}, "", work.path, {});
+    EXPECT_EQ(left.output, "") << "left running: " << left.output;
+}
+
+} // namespace

@@ -104,11 +104,16 @@ TEST(Sandbox, AForkLoopLeavesNothingBehind) {
     const auto outcome = grader::run_child({"/bin/sh", "-c", "while :; do sh -c 'sleep 60' & done"}, "",
                                            work.path, limits, {}, box().confine(work.path, {}));
     EXPECT_LT(outcome.seconds, 10.0);
-    // Nothing of it is left running: no process of ours sleeps 60 s.
-    usleep(200000);
-    const auto left =
-        grader::run_child({"/bin/sh", "-c", "pgrep -f 'slee[p] 60' || true"}, "", work.path, {});
-    EXPECT_EQ(left.output, "") << "left running: " << left.output;
+    // Nothing of it is left running (no process sleeps 60 s) once the kills have been delivered,
+    // which may take a moment on a loaded machine.
+    std::string left;
+    for (int i = 0; i < 50; ++i) {
+        left =
+            grader::run_child({"/bin/sh", "-c", "pgrep -f 'slee[p] 60' || true"}, "", work.path, {}).output;
+        if (left.empty()) break;
+        usleep(100000);
+    }
+    EXPECT_EQ(left, "") << "left running: " << left;
 }
 
 } // namespace

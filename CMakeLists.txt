@@ -12,6 +12,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SKINNING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKINNING_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKINNING_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The slides and the student handout are checked in the plain build only: sanitizers add nothing there.
+include(CMakeDependentOption)
+cmake_dependent_option(SKINNING_BUILD_SLIDES "The slides' figures and PDFs (target slides) and their tests" ON
+  "NOT SKINNING_SANITIZE" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SKINNING_SANITIZE)
@@ -43,4 +47,7 @@ if(SKINNING_BUILD_TESTS)
 endif()
 if(SKINNING_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SKINNING_BUILD_SLIDES)
+  add_subdirectory(slides)
 endif()

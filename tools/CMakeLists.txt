@@ -1,2 +1,3 @@
 # Offline tools: run by developers, never by the programs students use.
 add_subdirectory(make_human)
+add_subdirectory(slide_figures)

@@ -1,0 +1,55 @@
+# Writes OUTPUT: INPUT with the edits of one mutant of the grader's meta-test corpus applied, so that
+# a figure shows exactly the mistake the grader diagnoses.
+#   cmake -DMUTANTS=tests/submissions/mutants.json -DMUTANT=nlerp -DINPUT=reference/stages.cpp
+#         -DOUTPUT=out/stages.cpp -P apply_mutant.cmake
+# Only the mutant's edits of INPUT's file name (stages.cpp or skinning.vert) are applied; each edit's
+# `from` must occur exactly once, and the mutant must edit this file at least once.
+cmake_minimum_required(VERSION 3.25)
+
+foreach(var MUTANTS MUTANT INPUT OUTPUT)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "apply_mutant.cmake: -D${var}=... is missing")
+  endif()
+endforeach()
+
+file(READ "${MUTANTS}" corpus)
+file(READ "${INPUT}" text)
+get_filename_component(input_name "${INPUT}" NAME)
+
+string(JSON count LENGTH "${corpus}" mutants)
+math(EXPR last "${count} - 1")
+set(found FALSE)
+set(applied 0)
+foreach(i RANGE ${last})
+  string(JSON name GET "${corpus}" mutants ${i} name)
+  if(NOT name STREQUAL MUTANT)
+    continue()
+  endif()
+  set(found TRUE)
+  string(JSON edit_count LENGTH "${corpus}" mutants ${i} edits)
+  math(EXPR last_edit "${edit_count} - 1")
+  foreach(e RANGE ${last_edit})
+    string(JSON file GET "${corpus}" mutants ${i} edits ${e} file)
+    if(NOT file STREQUAL input_name)
+      continue()
+    endif()
+    string(JSON from GET "${corpus}" mutants ${i} edits ${e} from)
+    string(JSON to GET "${corpus}" mutants ${i} edits ${e} to)
+    string(FIND "${text}" "${from}" first)
+    string(FIND "${text}" "${from}" final REVERSE)
+    if(first EQUAL -1 OR NOT first EQUAL final)
+      message(FATAL_ERROR "apply_mutant.cmake: mutant ${MUTANT}: '${from}' does not occur exactly once in ${INPUT}")
+    endif()
+    string(REPLACE "${from}" "${to}" text "${text}")
+    math(EXPR applied "${applied} + 1")
+  endforeach()
+endforeach()
+
+if(NOT found)
+  message(FATAL_ERROR "apply_mutant.cmake: no mutant named '${MUTANT}' in ${MUTANTS}")
+endif()
+if(applied EQUAL 0)
+  message(FATAL_ERROR "apply_mutant.cmake: mutant ${MUTANT} makes no edit to ${input_name}")
+endif()
+get_filename_component(corpus_name "${MUTANTS}" NAME)
+file(WRITE "${OUTPUT}" "// ${input_name} with the edits of mutant '${MUTANT}' of ${corpus_name}.\n${text}")

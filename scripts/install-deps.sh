@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs; does nothing when they are all present.
 # Runs as root, or through sudo on a student's own machine.
+#   scripts/install-deps.sh            what building, running and grading need
+#   scripts/install-deps.sh --slides   and TeX for the slides (about 115 MB to download, 335 MB installed)
 set -euo pipefail
 
 packages=(
@@ -15,6 +17,18 @@ packages=(
   bubblewrap            # the grader confines student code with it
   libxml2-utils         # xmllint: the tests check the JUnit report is well-formed XML
 )
+
+for arg in "$@"; do
+  case "$arg" in
+    --slides) packages+=(
+        texlive-luatex texlive-latex-recommended texlive-pictures  # LuaLaTeX, beamer and fontspec, TikZ and pgfplots
+        texlive-lang-cyrillic fonts-dejavu-core  # Russian hyphenation; a font with Cyrillic
+        latexmk
+        poppler-utils         # pdfinfo, pdfimages: the slides' tests; pdftoppm to look at the pages
+      ) ;;
+    *) echo "usage: scripts/install-deps.sh [--slides]" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/install-deps.sh
+scripts/install-deps.sh --slides  # TeX too: the test suite builds the slides
 for preset in default asan; do
   echo "== $preset: build"
   cmake --preset "$preset" >/dev/null

@@ -1,7 +1,10 @@
 # The slides of the assignment (Russian and English, one beamer source) and their figures, which the
 # project renders itself: nothing here is drawn by hand.
 #   figures        renders every figure into figures/ of this build folder (no TeX needed)
-# Not part of the default build: `cmake --build --preset default --target figures`.
+#   slides         the figures, then slides-ru.pdf and slides-en.pdf with latexmk and LuaLaTeX
+# Neither is part of the default build: `cmake --build --preset default --target slides`, or the test
+# suite (the test slides_build builds them). Without TeX the slides are skipped, with a message here
+# and a skipped test.
 
 set(figures ${CMAKE_CURRENT_BINARY_DIR}/figures)
 set(mutants ${PROJECT_SOURCE_DIR}/tests/submissions/mutants.json)
@@ -103,3 +106,54 @@ set_property(GLOBAL APPEND PROPERTY slide_figure_files ${figures}/report_console
 
 get_property(figure_files GLOBAL PROPERTY slide_figure_files)
 add_custom_target(figures DEPENDS ${figure_files})
+
+# The PDFs: latexmk with LuaLaTeX (fontspec, DejaVu fonts with Cyrillic), run in the build folder so
+# that figures/ is found; the source folder is on TEXINPUTS. One job per language.
+find_program(LATEXMK latexmk)
+find_program(LUALATEX lualatex)
+set(languages ru en)
+if(NOT LATEXMK OR NOT LUALATEX)
+  message(STATUS "Slides skipped: latexmk or lualatex not found (scripts/install-deps.sh --slides "
+    "installs them); the figures can still be made: --target figures")
+  set(slides_found FALSE)
+else()
+  set(slides_found TRUE)
+  set(pdfs "")
+  foreach(language ${languages})
+    set(job slides-${language})
+    file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${job}.tex
+      CONTENT "\\def\\slideslang{${language}}\\input{slides.tex}\n")
+    add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${job}.pdf
+      COMMAND ${CMAKE_COMMAND} -E env TEXINPUTS=${CMAKE_CURRENT_SOURCE_DIR}//:
+              ${LATEXMK} -lualatex -interaction=nonstopmode -halt-on-error -file-line-error -silent
+              ${job}.tex
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slides.tex ${CMAKE_CURRENT_BINARY_DIR}/${job}.tex ${figure_files}
+      COMMENT "Slides ${job}.pdf"
+      VERBATIM)
+    list(APPEND pdfs ${CMAKE_CURRENT_BINARY_DIR}/${job}.pdf)
+  endforeach()
+  add_custom_target(slides DEPENDS ${pdfs})
+endif()
+
+# Tests, in the plain build only (SKINNING_BUILD_SLIDES): slides_build builds the target, then each
+# PDF is checked for its page count, its figures and overfull boxes (check_pdf.sh). Change the counts
+# here when a frame, an overlay step or a figure is added.
+set(slides_pages 94)
+set(slides_images 26)
+if(SKINNING_BUILD_TESTS)
+  if(slides_found)
+    add_test(NAME slides_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target slides)
+    set_tests_properties(slides_build PROPERTIES FIXTURES_SETUP slides TIMEOUT 1200)
+    foreach(language ${languages})
+      add_test(NAME slides_${language}_pdf
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_pdf.sh ${CMAKE_CURRENT_BINARY_DIR}/slides-${language}.pdf
+                ${slides_pages} ${slides_images} ${CMAKE_CURRENT_BINARY_DIR}/slides-${language}.log)
+      set_tests_properties(slides_${language}_pdf PROPERTIES FIXTURES_REQUIRED slides)
+    endforeach()
+  else()
+    add_test(NAME slides_build COMMAND ${CMAKE_COMMAND} -E echo
+      "Slides skipped: latexmk or lualatex not found; scripts/install-deps.sh --slides installs them")
+    set_tests_properties(slides_build PROPERTIES SKIP_REGULAR_EXPRESSION "Slides skipped")
+  endif()
+endif()

@@ -3,7 +3,7 @@
 //
 // Build and run:   cmake --preset default && cmake --build --preset default
 //                  build/default/student/skinning_student
-// Check yourself:  see README.md, "Check yourself with the grader".
+// Check yourself:  see student/README.md (in Russian: student/README.ru.md), "Check yourself".
 //
 // Until a stage is done its function returns a neutral value, so the program runs from day one:
 // the model stands in its rest pose.

@@ -18,6 +18,14 @@ skinning_test(test_reference_skinning LIBS reference_stages skinning_gl)
 set(program_paths REFERENCE_PROGRAM="$<TARGET_FILE:skinning_reference>" STUDENT_PROGRAM="$<TARGET_FILE:skinning_student>")
 skinning_test(test_headless_render LIBS skinning_gl DEFINITIONS ${program_paths})
 skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
+# The student handout: every command of student/README.md (and README.ru.md) in a fresh copy of the
+# project, the first build included (minutes: alone, on two cores). The plain build only.
+if(NOT SKINNING_SANITIZE)
+  add_test(NAME handout_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handout_commands.sh
+    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/handout_test)
+  set_tests_properties(handout_commands PROPERTIES TIMEOUT 3600 RUN_SERIAL ON LABELS handout
+    ENVIRONMENT CMAKE_BUILD_PARALLEL_LEVEL=2)
+endif()
 skinning_test(test_loader LIBS skinning_core GTest::gmock)
 skinning_test(test_human_assets LIBS make_human_lib skinning_core)
 skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)

@@ -58,7 +58,7 @@ function(figure folder)
 endfunction()
 
 set(pose_files pose_0.png pose_1.png pose_2.png pose_3.png pose_4.png pose_5.png)
-# The transition from poses[0] to poses[1] (the hips turn 135 degrees), at six equal time steps.
+# The transition from poses[0] to poses[1] (the chest turns 120 degrees), at six equal time steps.
 set(strip_times 0,0.2,0.4,0.6,0.8,1)
 set(strip_files t_0.000.png t_0.200.png t_0.400.png t_0.600.png t_0.800.png t_1.000.png)
 
@@ -118,6 +118,9 @@ if(NOT LATEXMK OR NOT LUALATEX)
   set(slides_found FALSE)
 else()
   set(slides_found TRUE)
+  # One LaTeX run at a time: each takes a core, and the first run on a machine builds LuaTeX's font
+  # cache, which two runs at once would both write.
+  set_property(GLOBAL APPEND PROPERTY JOB_POOLS latex=1)
   set(pdfs "")
   foreach(language ${languages})
     set(job slides-${language})
@@ -130,6 +133,7 @@ else()
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slides.tex ${CMAKE_CURRENT_BINARY_DIR}/${job}.tex ${figure_files}
       COMMENT "Slides ${job}.pdf"
+      JOB_POOL latex
       VERBATIM)
     list(APPEND pdfs ${CMAKE_CURRENT_BINARY_DIR}/${job}.pdf)
   endforeach()

@@ -251,4 +251,39 @@ TEST(Grading, TwiceGivesIdenticalReports) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// Where bubblewrap is off or cannot start, the grader still grades, says so once, and the report
+// records what was in force instead.
+TEST(Sandbox, TurnedOffInTheConfigIsRecordedInTheReport) {
+    const fs::path dir = fresh_dir("no-bubblewrap");
+    const graded g = grade(make_submission(find("correct", "reference_as_is"), dir), dir,
+                           json{{"sandbox", {{"bubblewrap", false}}}});
+    EXPECT_EQ(g.exit_code, 0) << g.output;
+    EXPECT_EQ(g.report["protections"].back(), "no bubblewrap (turned off in the config)") << g.output;
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
+    const fs::path dir = fresh_dir("broken-bubblewrap");
+    fs::create_directories(dir / "bin");
+    // A bwrap that fails as it does where user namespaces are forbidden.
+    std::ofstream(dir / "bin/bwrap")
+        << "#!/bin/sh\necho 'bwrap: No permissions to create new namespace' >&2\nexit 1\n";
+    fs::permissions(dir / "bin/bwrap", fs::perms(0755));
+    const fs::path folder = make_submission(find("correct", "reference_as_is"), dir);
+    const auto r = test_support::run_program("PATH=" + quoted((dir / "bin").string()) + ":\"$PATH\" " +
+                                             quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                             " --no-colour --out " + quoted((dir / "report").string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const std::string said =
+        "grade: bubblewrap cannot start here: bwrap: No permissions to create new namespace; "
+        "student code runs with the limits alone\n";
+    const auto first = r.output.find(said);
+    EXPECT_NE(first, std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(said, first + 1), std::string::npos) << "said more than once:\n" << r.output;
+    const json report = json::parse(read(dir / "report/report.json"));
+    EXPECT_EQ(report["protections"].back(),
+              "no bubblewrap (bubblewrap cannot start here: bwrap: No permissions to create new namespace)");
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
 } // namespace

@@ -1,6 +1,7 @@
 #include "core/task_runner.hpp"
 
 #include "core/fingerprint.hpp"
+#include "core/replace_file.hpp"
 #include "runner/wire.hpp"
 
 #include <fstream>
@@ -89,11 +90,11 @@ task_reply task_runner::run(task t, const std::string& request) const {
     }
     task_reply reply = run_child_task(t, request);
     if (reply.ok) {
-        // Written aside, then renamed: a reader never sees half a reply.
-        const std::filesystem::path partial = entry.string() + "." + std::to_string(::getpid()) + ".partial";
-        std::ofstream(partial, std::ios::binary) << reply.payload;
-        std::error_code ignored;
-        std::filesystem::rename(partial, entry, ignored);
+        try {
+            write_file(entry, reply.payload); // written aside, then renamed: never half a reply
+        } catch (const grader_error&) {
+            // Not kept: the next run asks the reference again.
+        }
     }
     return reply;
 }

@@ -1,5 +1,7 @@
 #include "images/frame_compare.hpp"
 
+#include "core/replace_file.hpp"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -14,9 +16,13 @@ OIIO::ImageBuf to_buffer(const unsigned char* rgba, int width, int height) {
     return buffer;
 }
 
+// Aside and renamed into place, like the reports: the format is named, as the temporary's name
+// does not end in .png.
 void write(const OIIO::ImageBuf& image, const char* file) {
-    if (!image.write(file))
-        throw std::runtime_error(std::string(file) + ": cannot write the image: " + image.geterror());
+    grader::replace_file(file, [&](const std::filesystem::path& temporary) {
+        if (!image.write(temporary.string(), OIIO::TypeUnknown, "png"))
+            throw std::runtime_error(std::string(file) + ": cannot write the image: " + image.geterror());
+    });
 }
 
 } // namespace

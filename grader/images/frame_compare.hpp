@@ -12,8 +12,9 @@ struct grader_frame_comparison {
 };
 
 // Compares two RGBA8 frames (top row first) and writes the student's, the reference's and the
-// difference image (|student - reference| x 4) as PNG files. Returns 0, or -1 with a message in
-// `error` (at most error_capacity bytes, NUL-terminated).
+// difference image (|student - reference| x 4) as PNG files, each written aside and renamed into
+// place (core/replace_file.hpp). Returns 0, or -1 with a message in `error` (at most
+// error_capacity bytes, NUL-terminated).
 int grader_compare_frame(const unsigned char* student_rgba, const unsigned char* reference_rgba, int width,
                          int height, int neighbourhood, float channel_tolerance, const char* student_png,
                          const char* reference_png, const char* diff_png, grader_frame_comparison* result,

@@ -1,15 +1,14 @@
 #pragma once
-// The report files of one graded submission: report.json, report.xml (JUnit), report.md.
+// The report files of one graded submission: report.json, report.xml (JUnit), report.md, each
+// written aside and renamed into place (core/replace_file.hpp).
 
+#include "core/replace_file.hpp"
 #include "core/report.hpp"
 
 #include <filesystem>
 #include <string>
 
 namespace grader {
-
-// Writes `text` to `file`; throws grader_error naming the file when it cannot.
-void write_file(const std::filesystem::path& file, const std::string& text);
 
 void write_reports(const grade_report& report, const std::filesystem::path& out_dir);
 

@@ -18,9 +18,9 @@ inline constexpr const char* stages_file = "stages.cpp";
 inline constexpr const char* shader_file = "skinning.vert";
 
 struct submission {
-    std::filesystem::path folder;
-    std::filesystem::path stages_cpp;       // the C++ stages
-    std::filesystem::path vertex_shader;    // stage 3
+    std::filesystem::path folder;           // as given (the reports show it)
+    std::filesystem::path stages_cpp;       // the C++ stages, absolute
+    std::filesystem::path vertex_shader;    // stage 3, absolute (the children run elsewhere)
     std::vector<std::string> ignored_files; // relative to folder, sorted
 };
 

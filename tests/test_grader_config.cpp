@@ -29,7 +29,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(GraderConfig, DefaultFileMatchesTheBuiltInDefaults) {
-    const grader::grader_config file = grader::load_config(fs::path(SKINNING_SOURCE_DIR) / "grader/config/default.json");
+    const grader::grader_config file =
+        grader::load_config(fs::path(SKINNING_SOURCE_DIR) / "grader/config/default.json");
     const grader::grader_config built_in;
     EXPECT_EQ(file.points, built_in.points);
     EXPECT_EQ(file.times, built_in.times);
@@ -55,12 +56,36 @@ TEST(GraderConfig, OverridesOnlyWhatItNames) {
 }
 
 TEST(GraderConfig, NamesAnUnknownKey) {
-    EXPECT_NE(error_of(R"({"tolerances": {"bone_matrx": 1}})").find("tolerances: unknown key 'bone_matrx'"), std::string::npos);
+    EXPECT_NE(error_of(R"({"tolerances": {"bone_matrx": 1}})").find("tolerances: unknown key 'bone_matrx'"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"point": {}})").find("unknown key 'point'"), std::string::npos);
 }
 
 TEST(GraderConfig, NamesAWrongType) {
-    EXPECT_NE(error_of(R"({"seed": "many"})").find(".seed: wrong type"), std::string::npos);
+    EXPECT_NE(error_of(R"({"seed": "many"})").find(": seed: expected a number, got \"many\""),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"times": [1, "x"]})").find(": times[1]: expected a number"), std::string::npos);
+    EXPECT_NE(error_of(R"({"times": 1})").find(": times: expected a list of numbers"), std::string::npos);
+    EXPECT_NE(error_of(R"({"random_poses": 2.5})").find(": random_poses: expected a whole number"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"tolerances": []})").find(": tolerances: expected an object"), std::string::npos);
+}
+
+TEST(GraderConfig, NamesAValueOutOfRange) {
+    EXPECT_NE(error_of(R"({"times": [0, -0.5]})").find(": times[1]: must not be negative, got -0.5"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"image_times": [1e300]})").find(": image_times[0]: too large"), std::string::npos);
+    // JSON has no infinity; a number too large for a double is the nearest thing.
+    EXPECT_NE(error_of(R"({"times": [1, 1e999]})").find(": times[1]: number overflow parsing '1e999'"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"tolerances": {"easing": 1e999}})").find(": tolerances.easing: number overflow"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"tolerances": {"easing": -1}})").find(": tolerances.easing: must not be negative"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"seed": -1})").find(": seed: must be within 0..4294967295"), std::string::npos);
+    EXPECT_NE(error_of(R"({"stage_limits": {"wall_seconds": 0}})")
+                  .find(": stage_limits.wall_seconds: must be within"),
+              std::string::npos);
 }
 
 TEST(GraderConfig, RejectsBrokenJsonAndBadSizes) {

@@ -5,107 +5,220 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
+#include <sstream>
+#include <type_traits>
 
 namespace grader {
 namespace {
 
 using json = nlohmann::json;
 
-// Reads the JSON fields a section knows, and says which key was wrong, and where.
+// A value as the message shows it: on one line (dump escapes newlines), and not too long.
+std::string shown(const json& value) {
+    std::string text = value.dump();
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
+    return text;
+}
+
+std::string number_text(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", x);
+    return text;
+}
+
+// A number within [min, max], and whole for an integer type. `where` is "file: key". A `max` as
+// large as a float's is no bound of the setting, only of the type.
+template <class T> T number(const json& value, const std::string& where, double min, double max) {
+    if (!value.is_number()) throw grader_error(where + ": expected a number, got " + shown(value));
+    const double x = value.get<double>();
+    if (std::is_integral_v<T> && x != std::floor(x))
+        throw grader_error(where + ": expected a whole number, got " + shown(value));
+    if (x >= min && x <= max) return static_cast<T>(x);
+    std::string range = "must be within " + number_text(min) + ".." + number_text(max);
+    if (max >= std::numeric_limits<float>::max()) // no bound of the setting's own, only its type's
+        range = x > max    ? "too large"
+                : min == 0 ? "must not be negative"
+                           : "must be at least " + number_text(min);
+    throw grader_error(where + ": " + range + ", got " + shown(value));
+}
+
+// The keys of one object of the config: reads those it knows, checks their types and ranges, and
+// says which key was wrong, and in which file.
 class section {
   public:
-    section(const json& object, std::string where) : object_(object), where_(std::move(where)) {
-        if (!object_.is_object()) throw grader_error(where_ + ": expected an object");
+    section(const json& object, std::string file, std::string path)
+        : object_(object), file_(std::move(file)), path_(std::move(path)) {
+        if (!object_.is_object())
+            throw grader_error(file_ + ": " + (path_.empty() ? "" : path_ + ": ") +
+                               "expected an object, got " + shown(object_));
     }
 
-    template <class T> void read(const char* key, T& value) {
+    // T is a number type; the bounds default to what T holds (a float beyond FLT_MAX would
+    // become infinite).
+    template <class T>
+    void read(const char* key, T& value, double min = static_cast<double>(std::numeric_limits<T>::lowest()),
+              double max = static_cast<double>(std::numeric_limits<T>::max())) {
+        known_.push_back(key);
+        if (object_.contains(key)) value = number<T>(object_.at(key), where(key), min, max);
+    }
+
+    void read_list(const char* key, std::vector<float>& values, double min, double max) {
         known_.push_back(key);
         if (!object_.contains(key)) return;
-        try {
-            value = object_.at(key).get<T>();
-        } catch (const json::exception&) {
-            throw grader_error(where_ + "." + key + ": wrong type (" + object_.at(key).dump() + ")");
-        }
+        const json& list = object_.at(key);
+        if (!list.is_array())
+            throw grader_error(where(key) + ": expected a list of numbers, got " + shown(list));
+        values.clear();
+        for (std::size_t k = 0; k < list.size(); ++k)
+            values.push_back(number<float>(list[k], where(key) + "[" + std::to_string(k) + "]", min, max));
     }
 
     section sub(const char* key) {
         known_.push_back(key);
-        return section(object_.contains(key) ? object_.at(key) : json::object(), where_ + "." + key);
+        return section(object_.contains(key) ? object_.at(key) : json::object(), file_,
+                       path_.empty() ? key : path_ + "." + key);
     }
-
-    bool has(const char* key) const { return object_.contains(key); }
 
     // Any key not read is a typo or a setting this version does not have.
     void finish() const {
         for (const auto& [key, value] : object_.items())
             if (std::find(known_.begin(), known_.end(), key) == known_.end())
-                throw grader_error(where_ + ": unknown key '" + key + "'");
+                throw grader_error(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + "unknown key '" +
+                                   key + "'");
     }
 
   private:
+    std::string where(const std::string& key) const {
+        return file_ + ": " + (path_.empty() ? "" : path_ + ".") + key;
+    }
+
     json object_; // a copy: small, and a missing section is a temporary
-    std::string where_;
+    std::string file_, path_;
     std::vector<std::string> known_;
 };
 
 void read_limits(section s, process_limits& l) {
-    double memory_mib = static_cast<double>(l.memory_bytes >> 20),
-           file_mib = static_cast<double>(l.file_bytes >> 20),
-           output_kib = static_cast<double>(l.output_bytes >> 10);
-    s.read("wall_seconds", l.wall_seconds);
-    s.read("cpu_seconds", l.cpu_seconds);
-    s.read("memory_mib", memory_mib);
-    s.read("processes", l.processes);
-    s.read("file_mib", file_mib);
-    s.read("output_kib", output_kib);
+    constexpr double most_mib = 1 << 24; // 16 TiB: beyond it, a shift by 20 would overflow
+    std::size_t memory_mib = l.memory_bytes >> 20, file_mib = l.file_bytes >> 20,
+                output_kib = l.output_bytes >> 10;
+    s.read("wall_seconds", l.wall_seconds, 0.001, 1e6);
+    s.read("cpu_seconds", l.cpu_seconds, 1, 1e6);
+    s.read("memory_mib", memory_mib, 0, most_mib); // 0: no limit
+    s.read("processes", l.processes, 1);
+    s.read("file_mib", file_mib, 1, most_mib);
+    s.read("output_kib", output_kib, 0, most_mib);
     s.finish();
-    l.memory_bytes = static_cast<std::size_t>(memory_mib) << 20;
-    l.file_bytes = static_cast<std::size_t>(file_mib) << 20;
-    l.output_bytes = static_cast<std::size_t>(output_kib) << 10;
+    l.memory_bytes = memory_mib << 20;
+    l.file_bytes = file_mib << 20;
+    l.output_bytes = output_kib << 10;
+}
+
+// Where the parser is in the document, as the key of the config ("times[1]", "tolerances.easing"):
+// for the one error that nlohmann::json reports without a position, a number too large for a
+// double (1e999, the only way to write an infinity in JSON).
+class parse_position {
+  public:
+    bool follow(json::parse_event_t event, const json& parsed) {
+        using e = json::parse_event_t;
+        if (event == e::object_start || event == e::array_start || event == e::value)
+            if (!levels_.empty() && levels_.back().array) ++levels_.back().count;
+        if (event == e::object_start || event == e::array_start)
+            levels_.push_back({event == e::array_start, {}, 0});
+        if (event == e::key) levels_.back().key = parsed.get<std::string>();
+        if (event == e::object_end || event == e::array_end) levels_.pop_back();
+        return true;
+    }
+
+    // The value being read when the parser stopped: one past the last element of a list.
+    std::string key() const {
+        std::string text;
+        for (std::size_t k = 0; k < levels_.size(); ++k) {
+            const level& l = levels_[k];
+            if (l.array)
+                text += "[" + std::to_string(k + 1 == levels_.size() ? l.count : l.count - 1) + "]";
+            else
+                text += (text.empty() ? "" : ".") + l.key;
+        }
+        return text;
+    }
+
+  private:
+    struct level {
+        bool array;
+        std::string key;
+        std::size_t count = 0;
+    };
+    std::vector<level> levels_;
+};
+
+// nlohmann::json's message without its "[json.exception.parse_error.101] " prefix.
+std::string without_id(const char* what) {
+    const char* end = std::strstr(what, "] ");
+    return what[0] == '[' && end ? end + 2 : what;
+}
+
+json parse_file(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    std::error_code error;
+    if (std::filesystem::is_directory(file, error))
+        throw grader_error(name + ": a folder, not a config file");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw grader_error(name + ": cannot open the config: " + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw grader_error(name + ": cannot read the config: " + std::strerror(errno));
+    parse_position position;
+    try {
+        return json::parse(
+            text.str(),
+            [&](int, json::parse_event_t event, json& parsed) { return position.follow(event, parsed); },
+            /*allow_exceptions=*/true, /*ignore_comments=*/true);
+    } catch (const json::parse_error& e) {
+        throw grader_error(name + ": not valid JSON: " + without_id(e.what()));
+    } catch (const json::exception& e) {
+        const std::string key = position.key();
+        throw grader_error(name + ": " + (key.empty() ? "" : key + ": ") + without_id(e.what()));
+    }
 }
 
 } // namespace
 
 grader_config load_config(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) throw grader_error(file.string() + ": cannot open the config");
-    json document;
-    try {
-        document = json::parse(in, nullptr, true, /*ignore_comments=*/true);
-    } catch (const json::parse_error& e) {
-        throw grader_error(file.string() + ": not valid JSON: " + e.what());
-    }
+    const json document = parse_file(file);
     grader_config c;
-    section root(document, file.string());
+    section root(document, file.string(), "");
     section points = root.sub("points");
-    for (auto& [id, value] : c.points) points.read(id.c_str(), value);
+    for (auto& [id, value] : c.points) points.read(id.c_str(), value, 0, 1e6);
     points.finish();
-    root.read("times", c.times);
-    root.read("image_times", c.image_times);
-    root.read("random_poses", c.random_poses);
+    // Animation time starts at 0; a negative time is nothing the practice asks a student about.
+    root.read_list("times", c.times, 0, std::numeric_limits<float>::max());
+    root.read_list("image_times", c.image_times, 0, std::numeric_limits<float>::max());
+    root.read("random_poses", c.random_poses, 0, 1000);
     root.read("seed", c.seed);
-    root.read("image_width", c.image_width);
-    root.read("image_height", c.image_height);
+    root.read("image_width", c.image_width, 16, 4096);
+    root.read("image_height", c.image_height, 16, 4096);
     section t = root.sub("tolerances");
-    t.read("bone_matrix", c.tolerance.bone_matrix);
-    t.read("uniform_value", c.tolerance.uniform_value);
-    t.read("vertex_position", c.tolerance.vertex_position);
-    t.read("vertex_normal", c.tolerance.vertex_normal);
-    t.read("parameter", c.tolerance.parameter);
-    t.read("interpolated", c.tolerance.interpolated);
-    t.read("easing", c.tolerance.easing);
-    t.read("image_channel", c.tolerance.image_channel);
-    t.read("image_neighbourhood", c.tolerance.image_neighbourhood);
-    t.read("image_failing_fraction", c.tolerance.image_failing_fraction);
+    for (auto [key, value] : {std::pair{"bone_matrix", &c.tolerance.bone_matrix},
+                              {"uniform_value", &c.tolerance.uniform_value},
+                              {"vertex_position", &c.tolerance.vertex_position},
+                              {"vertex_normal", &c.tolerance.vertex_normal},
+                              {"parameter", &c.tolerance.parameter},
+                              {"interpolated", &c.tolerance.interpolated},
+                              {"easing", &c.tolerance.easing}})
+        t.read(key, *value, 0);
+    t.read("image_channel", c.tolerance.image_channel, 0, 1);
+    t.read("image_neighbourhood", c.tolerance.image_neighbourhood, 0, 64);
+    t.read("image_failing_fraction", c.tolerance.image_failing_fraction, 0, 1);
     t.finish();
     read_limits(root.sub("stage_limits"), c.stage_limits);
     read_limits(root.sub("compile_limits"), c.compile_limits);
     root.finish();
-    if (c.image_width < 16 || c.image_height < 16 || c.image_width > 4096 || c.image_height > 4096)
-        throw grader_error(file.string() + ": image_width and image_height must be within 16..4096");
-    if (c.random_poses < 0 || c.random_poses > 1000)
-        throw grader_error(file.string() + ": random_poses within 0..1000");
     return c;
 }
 

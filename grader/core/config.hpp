@@ -41,7 +41,8 @@ struct grader_config {
 };
 
 // Reads a JSON config over the defaults; throws grader_error naming the file and the key for an
-// unknown key or a value of the wrong type, so that a typo never passes silently.
+// unknown key, a value of the wrong type or out of its range (a negative time, a tolerance below
+// zero, a limit of zero...), so that a typo never passes silently. One line: "file: key: what".
 grader_config load_config(const std::filesystem::path& file);
 
 } // namespace grader

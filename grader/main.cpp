@@ -34,6 +34,8 @@ OUT/<folder>/, and OUT/class.csv and OUT/class.md sum up the class.
 Exit code: 0 all checks passed, 1 some check did not pass, 2 wrong usage, 3 the grader could not run.
 )";
 
+const char* see_help = " (grade --help lists the options)";
+
 struct arguments {
     fs::path folder, class_dir, config, out = "grade-report";
     bool colour = isatty(STDOUT_FILENO) != 0;
@@ -46,7 +48,11 @@ arguments parse(int argc, char** argv) {
         const std::string arg = argv[i];
         auto value = [&]() -> std::string {
             if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-            return argv[++i];
+            const std::string next = argv[++i];
+            if (next.empty()) throw std::invalid_argument(arg + " needs a value, not an empty one");
+            if (next.rfind("--", 0) == 0)
+                throw std::invalid_argument(arg + " needs a value before the option '" + next + "'");
+            return next;
         };
         if (arg == "--help" || arg == "-h")
             a.help = true;
@@ -71,6 +77,16 @@ arguments parse(int argc, char** argv) {
     return a;
 }
 
+// The reports' folder, made if missing: a file in its place stops the grader before any grading.
+void make_out_folder(const fs::path& out) {
+    std::error_code error;
+    if (fs::exists(out, error) && !fs::is_directory(out, error))
+        throw grader::grader_error("--out " + out.string() + ": not a folder");
+    fs::create_directories(out, error);
+    if (error)
+        throw grader::grader_error("--out " + out.string() + ": cannot make the folder: " + error.message());
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -78,15 +94,15 @@ int main(int argc, char** argv) {
     try {
         args = parse(argc, argv);
     } catch (const std::invalid_argument& e) {
-        std::cerr << "grade: " << e.what() << "\n\n" << usage;
+        std::cerr << "grade: " << e.what() << see_help << '\n';
         return bad_usage;
     }
     if (args.help) {
         std::cout << usage;
         return all_passed;
     }
-    grader::preload_image_plugin(); // on a thread of its own, while the submission builds
     try {
+        // Everything the command line names is checked before any grading starts.
         grader::grade_request request;
         request.recipe = grader::load_recipe(GRADER_RECIPE);
         const fs::path source = request.recipe.source_dir;
@@ -94,13 +110,15 @@ int main(int argc, char** argv) {
         request.model_dir = source / "assets/human";
         request.out_dir = args.out;
         request.cache_dir = GRADER_CACHE_DIR;
-        fs::create_directories(request.out_dir);
+        if (args.class_dir.empty())
+            request.work = args.folder.empty() ? grader::working_tree_submission(source)
+                                               : grader::find_submission(args.folder, args.out);
+        make_out_folder(request.out_dir);
+        grader::preload_image_plugin(); // on a thread of its own, while the submission builds
         if (!args.class_dir.empty())
             return grader::grade_class(request, args.class_dir, args.out, std::cout) ? all_passed
                                                                                      : some_failed;
 
-        request.work = args.folder.empty() ? grader::working_tree_submission(source)
-                                           : grader::find_submission(args.folder, args.out);
         const grader::grade_report report = grader::grade(request);
         grader::write_console(std::cout, report, args.colour);
         grader::write_reports(report, args.out);

@@ -45,12 +45,16 @@ std::string points_text(double points) {
 bool grade_class(grade_request request, const fs::path& class_dir, const fs::path& out,
                  std::ostream& progress) {
     std::error_code error;
-    if (!fs::is_directory(class_dir, error)) throw grader_error(class_dir.string() + ": not a folder");
+    if (!fs::exists(class_dir, error))
+        throw grader_error("--class " + class_dir.string() + ": no such folder");
+    if (!fs::is_directory(class_dir, error))
+        throw grader_error("--class " + class_dir.string() + ": not a folder");
     std::vector<fs::path> folders;
     for (const auto& entry : fs::directory_iterator(class_dir))
         if (entry.is_directory()) folders.push_back(entry.path());
     std::sort(folders.begin(), folders.end());
-    if (folders.empty()) throw grader_error(class_dir.string() + ": holds no submission folders");
+    if (folders.empty())
+        throw grader_error("--class " + class_dir.string() + ": holds no submission folders");
 
     const std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     std::string csv = "student,points,max_points", md = "# Class results\n\n| student | points |",

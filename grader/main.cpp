@@ -7,6 +7,7 @@
 #include "report/console.hpp"
 #include "report/report_files.hpp"
 
+#include <csignal>
 #include <iostream>
 #include <unistd.h>
 
@@ -87,6 +88,26 @@ void make_out_folder(const fs::path& out) {
         throw grader::grader_error("--out " + out.string() + ": cannot make the folder: " + error.message());
 }
 
+// Ctrl-C, a kill or a closed terminal: the children, in process groups of their own that Ctrl-C
+// does not reach, are killed, then the grader ends by the same signal (SA_RESETHAND made it the
+// default again). Reports not written yet stay absent; those written are whole (replace_file).
+extern "C" void stop(int signal) {
+    grader::stop_children();
+    std::raise(signal);
+}
+
+void stop_on_signals() {
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction action {};
+        action.sa_handler = stop;
+        action.sa_flags = SA_RESETHAND;
+        sigemptyset(&action.sa_mask);
+        struct sigaction before {};
+        sigaction(s, &action, &before);
+        if (before.sa_handler == SIG_IGN) sigaction(s, &before, nullptr); // nohup, a background job
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -101,6 +122,7 @@ int main(int argc, char** argv) {
         std::cout << usage;
         return all_passed;
     }
+    stop_on_signals();
     try {
         // Everything the command line names is checked before any grading starts.
         grader::grade_request request;

@@ -2,12 +2,14 @@
 
 #include "runner/protocol.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +18,19 @@ extern char** environ;
 
 namespace grader {
 namespace {
+
+// The process groups of the children running now, for stop_children(), which runs in a signal
+// handler: lock-free atomics only. More children at once than slots (each grading thread runs one
+// at a time) would go untracked, and be ended by their limits instead.
+constexpr int slots = 1024;
+std::atomic<pid_t> running[slots];
+std::atomic<bool> stopping{false};
+
+int track(pid_t group) {
+    for (int k = 0; k < slots; ++k)
+        if (pid_t none = 0; running[k].compare_exchange_strong(none, group)) return k;
+    return -1;
+}
 
 void set_limit(int resource, rlim_t value) {
     const rlimit limit{value, value};
@@ -45,9 +60,18 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
 }
 
 [[noreturn]] void exec_child(char* const* argv, char* const* envp, const std::filesystem::path& work_dir,
-                             const process_limits& limits, int in_fd, int out_fd, int reply_fd) {
-    setpgid(0, 0);            // its own process group, so that a timeout kills whatever it forked too
+                             const process_limits& limits, int in_fd, int out_fd, int reply_fd, pid_t grader,
+                             const sigset_t& signal_mask) {
+    setpgid(0, 0); // its own process group, so that a timeout kills whatever it forked too
+    // Killed with the grader's thread that started it, even by a SIGKILL, which no handler sees
+    // (what the child forked itself lives on, until its limits end it).
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != grader) _exit(125); // the grader died before that
+    // The grader's handlers are not for the child (and share its memory until exec): defaults,
+    // then the signals the parent blocked around vfork are let through again.
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) signal(s, SIG_DFL);
     signal(SIGPIPE, SIG_DFL); // the grader ignores it (see run_child); the child gets the usual default
+    sigprocmask(SIG_SETMASK, &signal_mask, nullptr);
     dup2(in_fd, STDIN_FILENO);
     dup2(out_fd, STDOUT_FILENO);
     dup2(out_fd, STDERR_FILENO);
@@ -64,6 +88,12 @@ std::vector<char*> pointers(const std::vector<std::string>& strings) {
 }
 
 } // namespace
+
+void stop_children() noexcept {
+    stopping = true;
+    for (std::atomic<pid_t>& group : running)
+        if (const pid_t g = group.load(); g > 0) kill(-g, SIGKILL);
+}
 
 child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
                         const std::filesystem::path& work_dir, const process_limits& limits,
@@ -85,16 +115,28 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     const auto start = std::chrono::steady_clock::now();
     // vfork, not fork: the grader maps hundreds of libraries (OpenImageIO's), and fork would copy
     // their page tables for every child only to throw them away at exec. The child only makes
-    // system calls before exec, as posix_spawn's own child does.
+    // system calls before exec, as posix_spawn's own child does; like it, with every signal
+    // blocked until the child has reset the grader's handlers.
+    const pid_t grader = getpid();
+    sigset_t all, mask;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, &mask);
     const pid_t pid = vfork();
-    if (pid < 0) {
-        outcome.output = std::string("cannot start a process: ") + std::strerror(errno);
-        return outcome;
-    }
     if (pid == 0)
         exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, in_pipe[0], out_pipe[1],
-                   reply_pipe[1]);
-    setpgid(pid, pid); // also here: whichever of the two runs first, the group exists before a kill
+                   reply_pipe[1], grader, mask);
+    const int vfork_error = errno;
+    if (pid > 0)
+        setpgid(pid, pid); // also here: whichever of the two runs first, the group exists before a kill
+    const int slot = pid > 0 ? track(pid) : -1;
+    pthread_sigmask(SIG_SETMASK, &mask, nullptr);
+    if (pid < 0) {
+        for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], reply_pipe[0], reply_pipe[1]})
+            close(fd);
+        outcome.output = std::string("cannot start a process: ") + std::strerror(vfork_error);
+        return outcome;
+    }
+    if (stopping) kill(-pid, SIGKILL); // stop_children() ran before the slot was taken
     outcome.started = true;
     close(in_pipe[0]), close(out_pipe[1]), close(reply_pipe[1]);
 
@@ -161,6 +203,7 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
         usleep(1000);
     }
     kill(-pid, SIGKILL); // whatever it left behind in its group
+    if (slot >= 0) running[slot] = 0;
     if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) outcome.signal = WTERMSIG(status);
     outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

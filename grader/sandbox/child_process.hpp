@@ -34,9 +34,14 @@ struct child_outcome {
 
 // Starts `argv` (argv[0] is the program's path) in `work_dir` with `input` on its stdin, in the
 // grader's environment with `environment` ("NAME=value") added or replacing what is there.
-// Safe to call from several threads at once.
+// Safe to call from several threads at once. The child is killed when the calling thread ends
+// (PR_SET_PDEATHSIG), which it does only after the child has: so also when the grader is killed.
 child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
                         const std::filesystem::path& work_dir, const process_limits& limits,
                         const std::vector<std::string>& environment = {});
+
+// Kills the process group of every child run_child has running now, and of any it starts from
+// now on. Async-signal-safe: for the grader's handler of SIGINT and SIGTERM.
+void stop_children() noexcept;
 
 } // namespace grader

@@ -132,14 +132,17 @@ int main(int argc, char** argv) {
         request.model_dir = source / "assets/human";
         request.out_dir = args.out;
         request.cache_dir = GRADER_CACHE_DIR;
-        if (args.class_dir.empty())
+        std::vector<fs::path> class_folders;
+        if (!args.class_dir.empty())
+            class_folders = grader::class_folders(args.class_dir);
+        else
             request.work = args.folder.empty() ? grader::working_tree_submission(source)
                                                : grader::find_submission(args.folder, args.out);
         make_out_folder(request.out_dir);
         grader::preload_image_plugin(); // on a thread of its own, while the submission builds
         if (!args.class_dir.empty())
-            return grader::grade_class(request, args.class_dir, args.out, std::cout) ? all_passed
-                                                                                     : some_failed;
+            return grader::grade_class(request, class_folders, args.out, std::cout) ? all_passed
+                                                                                    : some_failed;
 
         const grader::grade_report report = grader::grade(request);
         grader::write_console(std::cout, report, args.colour);

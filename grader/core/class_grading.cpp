@@ -42,8 +42,7 @@ std::string points_text(double points) {
 
 } // namespace
 
-bool grade_class(grade_request request, const fs::path& class_dir, const fs::path& out,
-                 std::ostream& progress) {
+std::vector<fs::path> class_folders(const fs::path& class_dir) {
     std::error_code error;
     if (!fs::exists(class_dir, error))
         throw grader_error("--class " + class_dir.string() + ": no such folder");
@@ -55,7 +54,11 @@ bool grade_class(grade_request request, const fs::path& class_dir, const fs::pat
     std::sort(folders.begin(), folders.end());
     if (folders.empty())
         throw grader_error("--class " + class_dir.string() + ": holds no submission folders");
+    return folders;
+}
 
+bool grade_class(grade_request request, const std::vector<fs::path>& folders, const fs::path& out,
+                 std::ostream& progress) {
     const std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     std::string csv = "student,points,max_points", md = "# Class results\n\n| student | points |",
                 rule = "|---|---|";

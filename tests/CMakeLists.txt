@@ -25,3 +25,4 @@ skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json DEFINITIONS 
 skinning_test(test_grader_config LIBS grader_core)
 skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
 skinning_test(test_child_process LIBS grader_core)
+skinning_test(test_grader_cli LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")

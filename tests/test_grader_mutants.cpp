@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace {
@@ -162,16 +163,50 @@ TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
-TEST(Grading, TwiceGivesIdenticalReports) {
-    const fs::path dir = fresh_dir("twice");
-    const fs::path folder = make_submission(find("mutants", "parent_on_wrong_side"), dir);
-    grade(folder, dir);
-    const std::string first_json = read(dir / "report/report.json"),
-                      first_xml = read(dir / "report/report.xml"), first_md = read(dir / "report/report.md");
-    grade(folder, dir);
-    EXPECT_EQ(first_json, read(dir / "report/report.json"));
-    EXPECT_EQ(first_xml, read(dir / "report/report.xml"));
-    EXPECT_EQ(first_md, read(dir / "report/report.md"));
+// Every report file and image under `reports`, by its path relative to it, with its bytes.
+std::map<std::string, std::string> files_under(const fs::path& reports) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::recursive_directory_iterator(reports))
+        if (entry.is_regular_file()) files[fs::relative(entry.path(), reports).string()] = read(entry.path());
+    return files;
+}
+
+// Grading is deterministic: the same submission graded again gives the same bytes in every
+// report and image (the JSON report holds no timings or dates; GRADER_TIMING goes to stderr).
+// Each run writes a folder of its own, so that a file left over from an earlier run cannot pass.
+void expect_identical_reports(const fs::path& folder, const fs::path& dir, int runs) {
+    std::map<std::string, std::string> first;
+    for (int run = 0; run < runs; ++run) {
+        const fs::path reports = dir / ("report-" + std::to_string(run));
+        const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                                 " --no-colour --out " + quoted(reports.string()));
+        ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+        const auto files = files_under(reports);
+        if (run == 0) {
+            first = files;
+            for (const char* name : {"report.json", "report.xml", "report.md", "images/diff_t_0.300.png"})
+                EXPECT_TRUE(first.count(name)) << name;
+            continue;
+        }
+        EXPECT_EQ(files.size(), first.size()) << "run " << run;
+        for (const auto& [name, bytes] : first) {
+            const auto again = files.find(name);
+            EXPECT_TRUE(again != files.end() && again->second == bytes)
+                << "run " << run << ": " << name << " differs";
+        }
+    }
+}
+
+TEST(Grading, TheSameSubmissionGivesIdenticalReports) {
+    const fs::path dir = fresh_dir("identical");
+    const fs::path reference = dir / "reference";
+    fs::create_directories(reference);
+    fs::copy_file(source_dir / "reference/stages.cpp", reference / "stages.cpp");
+    fs::copy_file(source_dir / "reference/skinning.vert", reference / "skinning.vert");
+    expect_identical_reports(reference, dir / "graded-reference", 10);
+    // A failing submission's diagnoses and details too.
+    expect_identical_reports(make_submission(find("mutants", "parent_on_wrong_side"), dir),
+                             dir / "graded-mutant", 2);
     if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -139,7 +139,7 @@ void expect_refused(const std::vector<std::string>& arguments, int exit_code,
     fs::remove_all(dir);
 }
 
-class WrongUse : public testing::Test {
+class GraderMisuse : public testing::Test {
   protected:
     void SetUp() override { folder_ = reference_submission(dir_ / "submission"); }
     void TearDown() override {
@@ -157,12 +157,12 @@ class WrongUse : public testing::Test {
     fs::path folder_;
 };
 
-TEST_F(WrongUse, UnknownOption) {
+TEST_F(GraderMisuse, UnknownOption) {
     expect_refused({folder_.string(), "--colour-me"}, bad_usage, {"unknown option", "'--colour-me'"});
     expect_refused({"-x"}, bad_usage, {"'-x'"});
 }
 
-TEST_F(WrongUse, OptionWithoutItsValue) {
+TEST_F(GraderMisuse, OptionWithoutItsValue) {
     expect_refused({folder_.string(), "--out"}, bad_usage, {"--out needs a value"});
     expect_refused({"--class"}, bad_usage, {"--class needs a value"});
     expect_refused({folder_.string(), "--config", "--no-colour"}, bad_usage,
@@ -170,12 +170,12 @@ TEST_F(WrongUse, OptionWithoutItsValue) {
     expect_refused({folder_.string(), "--out", ""}, bad_usage, {"--out needs a value"});
 }
 
-TEST_F(WrongUse, TwoFoldersOrAFolderAndAClass) {
+TEST_F(GraderMisuse, TwoFoldersOrAFolderAndAClass) {
     expect_refused({folder_.string(), folder_.string()}, bad_usage, {"more than one folder"});
     expect_refused({folder_.string(), "--class", dir_.string()}, bad_usage, {"--class"});
 }
 
-TEST_F(WrongUse, MissingFolder) {
+TEST_F(GraderMisuse, MissingFolder) {
     const fs::path nobody = dir_ / "nobody";
     expect_refused({nobody.string()}, cannot_run, {nobody.string() + ": no such folder"});
     expect_refused({"--class", nobody.string()}, cannot_run,
@@ -183,7 +183,7 @@ TEST_F(WrongUse, MissingFolder) {
     expect_refused({(folder_ / "stages.cpp").string()}, cannot_run, {"stages.cpp: not a folder"});
 }
 
-TEST_F(WrongUse, FolderWithoutStagesOrShader) {
+TEST_F(GraderMisuse, FolderWithoutStagesOrShader) {
     const fs::path only_stages = dir_ / "only-stages", only_shader = dir_ / "only-shader";
     fs::create_directories(only_stages), fs::create_directories(only_shader);
     fs::copy_file(folder_ / "stages.cpp", only_stages / "stages.cpp");
@@ -194,7 +194,7 @@ TEST_F(WrongUse, FolderWithoutStagesOrShader) {
                    {(only_shader / "stages.cpp").string() + ": not found"});
 }
 
-TEST_F(WrongUse, ConfigThatCannotBeRead) {
+TEST_F(GraderMisuse, ConfigThatCannotBeRead) {
     const fs::path missing = dir_ / "missing.json";
     expect_refused({folder_.string(), "--config", missing.string()}, cannot_run,
                    {missing.string() + ": cannot open the config: No such file or directory"});
@@ -202,7 +202,7 @@ TEST_F(WrongUse, ConfigThatCannotBeRead) {
                    {dir_.string() + ": a folder, not a config file"});
 }
 
-TEST_F(WrongUse, ConfigWithoutReadPermission) {
+TEST_F(GraderMisuse, ConfigWithoutReadPermission) {
     // Root reads a file whatever its permissions: the grader then runs as nobody.
     const fs::path locked = write_file(dir_ / "locked.json", "{}");
     fs::permissions(locked, fs::perms::none);
@@ -210,26 +210,26 @@ TEST_F(WrongUse, ConfigWithoutReadPermission) {
                    {locked.string() + ": cannot open the config: Permission denied"}, /*as_nobody=*/true);
 }
 
-TEST_F(WrongUse, ConfigThatIsNotJson) {
+TEST_F(GraderMisuse, ConfigThatIsNotJson) {
     expect_config_refused("{ \"seed\": 1,\n  not json }", {"not valid JSON", "line 2"});
     expect_config_refused("", {"not valid JSON"});
     expect_config_refused("[1, 2]", {"expected an object"});
 }
 
-TEST_F(WrongUse, ConfigKeyThatDoesNotExist) {
+TEST_F(GraderMisuse, ConfigKeyThatDoesNotExist) {
     expect_config_refused(R"({"tolerances": {"bone_matrx": 1e-4}})",
                           {"tolerances: unknown key 'bone_matrx'"});
     expect_config_refused(R"({"point": {}})", {"unknown key 'point'"});
 }
 
-TEST_F(WrongUse, ConfigValueOfTheWrongType) {
+TEST_F(GraderMisuse, ConfigValueOfTheWrongType) {
     expect_config_refused(R"({"seed": "many"})", {"seed: expected a number, got \"many\""});
     expect_config_refused(R"({"points": {"stage1": [20]}})", {"points.stage1: expected a number"});
     expect_config_refused(R"({"stage_limits": {"memory_mib": 1.5}})",
                           {"stage_limits.memory_mib: expected a whole number"});
 }
 
-TEST_F(WrongUse, ConfigTimeThatIsNotAFiniteNumberFromZeroOn) {
+TEST_F(GraderMisuse, ConfigTimeThatIsNotAFiniteNumberFromZeroOn) {
     expect_config_refused(R"({"times": [1, "x"]})", {"times[1]: expected a number, got \"x\""});
     expect_config_refused(R"({"times": [1, -2]})", {"times[1]: must not be negative, got -2"});
     expect_config_refused(R"({"image_times": [0.3, 1e999]})", {"image_times[1]: number overflow", "1e999"});
@@ -237,7 +237,7 @@ TEST_F(WrongUse, ConfigTimeThatIsNotAFiniteNumberFromZeroOn) {
     expect_config_refused(R"({"times": [NaN]})", {"not valid JSON", "line 1"}); // JSON has no NaN
 }
 
-TEST_F(WrongUse, OutThatIsAFile) {
+TEST_F(GraderMisuse, OutThatIsAFile) {
     const fs::path file = write_file(dir_ / "notes.txt", "not a folder\n");
     expect_refused({folder_.string(), "--out", file.string()}, cannot_run,
                    {"--out " + file.string() + ": not a folder"});

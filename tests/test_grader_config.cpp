@@ -66,6 +66,9 @@ TEST(GraderConfig, NamesAWrongType) {
               std::string::npos);
     EXPECT_NE(error_of(R"({"times": [1, "x"]})").find(": times[1]: expected a number"), std::string::npos);
     EXPECT_NE(error_of(R"({"times": 1})").find(": times: expected a list of numbers"), std::string::npos);
+    // With no times the images check would pass without rendering anything.
+    EXPECT_NE(error_of(R"({"image_times": []})").find(": image_times: expected a list of numbers, got []"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"random_poses": 2.5})").find(": random_poses: expected a whole number"),
               std::string::npos);
     EXPECT_NE(error_of(R"({"tolerances": []})").find(": tolerances: expected an object"), std::string::npos);

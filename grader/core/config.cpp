@@ -68,11 +68,12 @@ class section {
         if (object_.contains(key)) value = number<T>(object_.at(key), where(key), min, max);
     }
 
+    // A list of at least one number: an empty one would let its check pass without asking anything.
     void read_list(const char* key, std::vector<float>& values, double min, double max) {
         known_.push_back(key);
         if (!object_.contains(key)) return;
         const json& list = object_.at(key);
-        if (!list.is_array())
+        if (!list.is_array() || list.empty())
             throw grader_error(where(key) + ": expected a list of numbers, got " + shown(list));
         values.clear();
         for (std::size_t k = 0; k < list.size(); ++k)

@@ -78,6 +78,13 @@ arguments parse(int argc, char** argv) {
     return a;
 }
 
+// An error message as the one line on stderr the README promises, whatever a path in it holds.
+std::string one_line(std::string text) {
+    for (std::size_t at = 0; (at = text.find_first_of("\r\n", at)) != std::string::npos; at += 2)
+        text.replace(at, 1, text[at] == '\n' ? "\\n" : "\\r");
+    return text;
+}
+
 // The reports' folder, made if missing: a file in its place stops the grader before any grading.
 void make_out_folder(const fs::path& out) {
     std::error_code error;
@@ -115,7 +122,7 @@ int main(int argc, char** argv) {
     try {
         args = parse(argc, argv);
     } catch (const std::invalid_argument& e) {
-        std::cerr << "grade: " << e.what() << see_help << '\n';
+        std::cerr << "grade: " << one_line(e.what()) << see_help << '\n';
         return bad_usage;
     }
     if (args.help) {
@@ -151,7 +158,7 @@ int main(int argc, char** argv) {
                   << ", report.xml (JUnit), report.md; images in " << (args.out / "images").string() << "\n";
         return report.all_passed() ? all_passed : some_failed;
     } catch (const std::exception& e) {
-        std::cerr << "grade: " << e.what() << '\n';
+        std::cerr << "grade: " << one_line(e.what()) << '\n';
         return cannot_run;
     }
 }

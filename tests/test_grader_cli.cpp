@@ -181,6 +181,8 @@ TEST_F(GraderMisuse, MissingFolder) {
     expect_refused({"--class", nobody.string()}, cannot_run,
                    {"--class " + nobody.string() + ": no such folder"});
     expect_refused({(folder_ / "stages.cpp").string()}, cannot_run, {"stages.cpp: not a folder"});
+    // Still one line when the path itself holds a line break.
+    expect_refused({(dir_ / "no\nbody").string()}, cannot_run, {"no\\nbody: no such folder"});
 }
 
 TEST_F(GraderMisuse, FolderWithoutStagesOrShader) {

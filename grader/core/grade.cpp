@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -51,6 +53,22 @@ std::string reference_salt(const grade_request& request) {
     return f.hex();
 }
 
+// The scratch folders ("work-PID", "building-PID") of graders that were killed before they could
+// remove them: a process of that number no longer runs.
+void remove_abandoned_scratch(const std::filesystem::path& cache_dir) {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(cache_dir, error)) {
+        const std::string name = entry.path().filename().string();
+        const auto dash = name.find('-');
+        if (dash == std::string::npos ||
+            (name.compare(0, dash, "work") != 0 && name.compare(0, dash, "building") != 0))
+            continue;
+        const long pid = std::strtol(name.c_str() + dash + 1, nullptr, 10);
+        if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+            std::filesystem::remove_all(entry.path(), error);
+    }
+}
+
 // Runs the checks side by side, at most as many at once as there are cores: each mostly waits
 // for its child process.
 std::vector<check_result> run_checks(std::vector<std::function<check_result()>> checks) {
@@ -93,6 +111,7 @@ grade_report grade(const grade_request& request) {
     // Children reach their own files in the cache by name, and list nothing there.
     std::filesystem::create_directories(request.cache_dir);
     std::filesystem::permissions(request.cache_dir, std::filesystem::perms(0711));
+    remove_abandoned_scratch(request.cache_dir);
 
     const stages_build build =
         build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, config.compile_limits, box);

@@ -62,12 +62,11 @@ std::string read_bytes(const std::filesystem::path& file) {
     return bytes;
 }
 
-// A cursor over a file's bytes: decodes little-endian fields one by one and knows which record it
-// is in, so that every message says the file, the record and the byte offset.
+// A cursor over a file's bytes (not owned): decodes little-endian fields one by one and knows which
+// record it is in, so that every message says the file, the record and the byte offset.
 class byte_reader {
   public:
-    explicit byte_reader(const std::filesystem::path& file)
-        : file_(file.string()), bytes_(read_bytes(file)) {}
+    byte_reader(std::string_view bytes, const std::string& name) : file_(name), bytes_(bytes) {}
 
     std::uint64_t size() const { return bytes_.size(); }
 
@@ -141,7 +140,7 @@ class byte_reader {
     }
 
     std::string file_;
-    std::string bytes_;
+    std::string_view bytes_;
     std::uint64_t offset_ = 0;
     const char* kind_ = nullptr; // no record yet: the header
     std::uint64_t index_ = 0;
@@ -270,8 +269,8 @@ bone_pose read_bone_pose(byte_reader& in) {
 
 } // namespace
 
-std::vector<bone> load_skeleton(const std::filesystem::path& file) {
-    byte_reader in(file);
+std::vector<bone> parse_skeleton(std::string_view bytes, const std::string& name) {
+    byte_reader in(bytes, name);
     const std::uint32_t count = in.u32();
     check_skeleton_size(in, count);
     std::vector<bone> bones;
@@ -283,9 +282,9 @@ std::vector<bone> load_skeleton(const std::filesystem::path& file) {
     return bones;
 }
 
-mesh load_mesh(const std::filesystem::path& file, int bone_count) {
+mesh parse_mesh(std::string_view bytes, const std::string& name, int bone_count) {
     check_bone_count_argument(bone_count);
-    byte_reader in(file);
+    byte_reader in(bytes, name);
     const std::uint32_t vertex_count = in.u32();
     const std::uint32_t index_count = in.u32();
     check_mesh_size(in, vertex_count, index_count);
@@ -303,9 +302,9 @@ mesh load_mesh(const std::filesystem::path& file, int bone_count) {
     return m;
 }
 
-pose load_pose(const std::filesystem::path& file, int bone_count) {
+pose parse_pose(std::string_view bytes, const std::string& name, int bone_count) {
     check_bone_count_argument(bone_count);
-    byte_reader in(file);
+    byte_reader in(bytes, name);
     check_pose_size(in, bone_count);
     pose p;
     p.reserve(static_cast<std::size_t>(bone_count));
@@ -314,6 +313,21 @@ pose load_pose(const std::filesystem::path& file, int bone_count) {
         p.push_back(read_bone_pose(in));
     }
     return p;
+}
+
+std::vector<bone> load_skeleton(const std::filesystem::path& file) {
+    return parse_skeleton(read_bytes(file), file.string());
+}
+
+// The bone count is checked before the file is read, so a bad argument is named first.
+mesh load_mesh(const std::filesystem::path& file, int bone_count) {
+    check_bone_count_argument(bone_count);
+    return parse_mesh(read_bytes(file), file.string(), bone_count);
+}
+
+pose load_pose(const std::filesystem::path& file, int bone_count) {
+    check_bone_count_argument(bone_count);
+    return parse_pose(read_bytes(file), file.string(), bone_count);
 }
 
 model load_model(const std::filesystem::path& folder) {

@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace fw {
@@ -26,6 +28,12 @@ mesh load_mesh(const std::filesystem::path& file, int bone_count);
 
 // pose_<i>.bin: must hold exactly `bone_count` (1 to max_bones, else std::invalid_argument) records.
 pose load_pose(const std::filesystem::path& file, int bone_count);
+
+// The same checks on a file's bytes already in memory (the fuzz targets use these); `name` stands
+// for the file's path in the messages. The functions above read the file and call these.
+std::vector<bone> parse_skeleton(std::string_view bytes, const std::string& name);
+mesh parse_mesh(std::string_view bytes, const std::string& name, int bone_count);
+pose parse_pose(std::string_view bytes, const std::string& name, int bone_count);
 
 // skeleton.bin, mesh.bin and pose_0.bin .. pose_5.bin from `folder` (names in asset_format.hpp).
 model load_model(const std::filesystem::path& folder);

@@ -29,7 +29,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(GraderConfig, DefaultFileMatchesTheBuiltInDefaults) {
-    const grader::grader_config file = grader::load_config(fs::path(SKINNING_SOURCE_DIR) / "grader/config/default.json");
+    const grader::grader_config file =
+        grader::load_config(fs::path(SKINNING_SOURCE_DIR) / "grader/config/default.json");
     const grader::grader_config built_in;
     EXPECT_EQ(file.points, built_in.points);
     EXPECT_EQ(file.times, built_in.times);
@@ -55,7 +56,8 @@ TEST(GraderConfig, OverridesOnlyWhatItNames) {
 }
 
 TEST(GraderConfig, NamesAnUnknownKey) {
-    EXPECT_NE(error_of(R"({"tolerances": {"bone_matrx": 1}})").find("tolerances: unknown key 'bone_matrx'"), std::string::npos);
+    EXPECT_NE(error_of(R"({"tolerances": {"bone_matrx": 1}})").find("tolerances: unknown key 'bone_matrx'"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"point": {}})").find("unknown key 'point'"), std::string::npos);
 }
 
@@ -66,6 +68,20 @@ TEST(GraderConfig, NamesAWrongType) {
 TEST(GraderConfig, RejectsBrokenJsonAndBadSizes) {
     EXPECT_NE(error_of("{ not json").find("not valid JSON"), std::string::npos);
     EXPECT_NE(error_of(R"({"image_width": 3})").find("16..4096"), std::string::npos);
+}
+
+TEST(GraderConfig, InMemoryTextReadsLikeTheFile) {
+    const std::string text = "// a comment\n{\"seed\": 7, /* another */ \"points\": {\"images\": 0}}";
+    const auto c = grader::parse_config(text, "in memory");
+    EXPECT_EQ(c.seed, 7u);
+    EXPECT_EQ(c.points.at("images"), 0);
+    EXPECT_EQ(c.points.at("stage1"), 20);
+    try {
+        grader::parse_config(R"({"image_height": 5000})", "in memory");
+        ADD_FAILURE() << "no error";
+    } catch (const grader::grader_error& e) {
+        EXPECT_STREQ(e.what(), "in memory: image_width and image_height must be within 16..4096");
+    }
 }
 
 } // namespace

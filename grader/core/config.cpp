@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 
 namespace grader {
 namespace {
@@ -70,14 +71,19 @@ void read_limits(section s, process_limits& l) {
 grader_config load_config(const std::filesystem::path& file) {
     std::ifstream in(file);
     if (!in) throw grader_error(file.string() + ": cannot open the config");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return parse_config(text, file.string());
+}
+
+grader_config parse_config(std::string_view text, const std::string& name) {
     json document;
     try {
-        document = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+        document = json::parse(text, nullptr, true, /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
-        throw grader_error(file.string() + ": not valid JSON: " + e.what());
+        throw grader_error(name + ": not valid JSON: " + e.what());
     }
     grader_config c;
-    section root(document, file.string());
+    section root(document, name);
     section points = root.sub("points");
     for (auto& [id, value] : c.points) points.read(id.c_str(), value);
     points.finish();
@@ -103,9 +109,9 @@ grader_config load_config(const std::filesystem::path& file) {
     read_limits(root.sub("compile_limits"), c.compile_limits);
     root.finish();
     if (c.image_width < 16 || c.image_height < 16 || c.image_width > 4096 || c.image_height > 4096)
-        throw grader_error(file.string() + ": image_width and image_height must be within 16..4096");
+        throw grader_error(name + ": image_width and image_height must be within 16..4096");
     if (c.random_poses < 0 || c.random_poses > 1000)
-        throw grader_error(file.string() + ": random_poses within 0..1000");
+        throw grader_error(name + ": random_poses within 0..1000");
     return c;
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grader {
@@ -43,5 +44,9 @@ struct grader_config {
 // Reads a JSON config over the defaults; throws grader_error naming the file and the key for an
 // unknown key or a value of the wrong type, so that a typo never passes silently.
 grader_config load_config(const std::filesystem::path& file);
+
+// The same on a config's text already in memory (the fuzz target uses this); `name` stands for the
+// file's path in the messages.
+grader_config parse_config(std::string_view text, const std::string& name);
 
 } // namespace grader

@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth            # the window test runs under a virtual X server
   libxml2-utils         # xmllint: the tests check the JUnit report is well-formed XML
+  clang-14 libclang-rt-14-dev  # the fuzz preset: clang++-14 and its libFuzzer and sanitizer runtimes
 )
 
 missing=()

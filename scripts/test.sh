@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds everything and runs the whole test suite twice: a normal build, then one under
-# AddressSanitizer and UndefinedBehaviorSanitizer. Installs what is missing first.
+# AddressSanitizer and UndefinedBehaviorSanitizer; then builds the fuzzers (clang) and runs each for a
+# few seconds (tests/fuzz). Installs what is missing first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
-for preset in default asan; do
+for preset in default asan fuzz; do
   echo "== $preset: build"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"

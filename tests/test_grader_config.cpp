@@ -70,6 +70,15 @@ TEST(GraderConfig, RejectsBrokenJsonAndBadSizes) {
     EXPECT_NE(error_of(R"({"image_width": 3})").find("16..4096"), std::string::npos);
 }
 
+// nlohmann_json refuses a number beyond a double with out_of_range, not parse_error (found by
+// tests/fuzz/fuzz_config): it escaped as a message without the file's name.
+TEST(GraderConfig, NamesANumberBeyondADouble) {
+    const std::string message = error_of(R"({"tolerances": {"bone_matrix": 1e400}})");
+    EXPECT_NE(message.find("bad-"), std::string::npos) << message;
+    EXPECT_NE(message.find(": a number out of range: "), std::string::npos) << message;
+    EXPECT_NE(message.find("1e400"), std::string::npos) << message;
+}
+
 TEST(GraderConfig, InMemoryTextReadsLikeTheFile) {
     const std::string text = "// a comment\n{\"seed\": 7, /* another */ \"points\": {\"images\": 0}}";
     const auto c = grader::parse_config(text, "in memory");

@@ -81,6 +81,8 @@ grader_config parse_config(std::string_view text, const std::string& name) {
         document = json::parse(text, nullptr, true, /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
         throw grader_error(name + ": not valid JSON: " + e.what());
+    } catch (const json::out_of_range& e) { // a number beyond a double, such as 1e400
+        throw grader_error(name + ": a number out of range: " + e.what());
     }
     grader_config c;
     section root(document, name);

@@ -79,6 +79,48 @@ TEST(GraderConfig, NamesANumberBeyondADouble) {
     EXPECT_NE(message.find("1e400"), std::string::npos) << message;
 }
 
+// A number is taken as it is or refused (found by tests/fuzz/fuzz_config): nlohmann_json's get<T>
+// took true for 1, cut 2.5 to 2 and wrapped -1 to 4294967295, a number beyond an int's range was
+// undefined behaviour (in practice INT_MIN, refused by the wrong check), and so was a negative or
+// huge memory_mib, file_mib or output_kib; 0.5 MiB became 0, which is no limit at all.
+TEST(GraderConfig, RefusesNumbersThatDoNotFitTheirSetting) {
+    const std::pair<const char*, const char*> cases[] = {
+        {R"({"random_poses": 1e10})", ".random_poses: wrong type (10000000000.0), expected an integer"},
+        {R"({"random_poses": 4294967297})", ".random_poses: wrong type (4294967297), expected an integer"},
+        {R"({"random_poses": true})", ".random_poses: wrong type (true)"},
+        {R"({"image_width": 192.5})", ".image_width: wrong type (192.5)"},
+        {R"({"seed": -1})", ".seed: wrong type (-1), expected an integer within 0..4294967295"},
+        {R"({"tolerances": {"easing": 1e300}})", ".tolerances.easing: wrong type (1e+300)"},
+        {R"({"tolerances": {"image_neighbourhood": 1.5}})", ".tolerances.image_neighbourhood: wrong type"},
+        {R"({"times": [0, 1e39]})", ".times: wrong type ([0,1e+39]), expected an array, each a number"},
+        {R"({"points": {"stage1": false}})", ".points.stage1: wrong type (false), expected a number"},
+        {R"({"stage_limits": {"memory_mib": -1}})", ".stage_limits.memory_mib: wrong type (-1)"},
+        {R"({"stage_limits": {"memory_mib": 1e30}})", ".stage_limits.memory_mib: wrong type"},
+        {R"({"stage_limits": {"output_kib": 0.5}})", ".stage_limits.output_kib: wrong type (0.5)"},
+        {R"({"compile_limits": {"file_mib": 17592186044416}})",
+         ".compile_limits.file_mib: 17592186044416 is too large, at most 17592186044415"},
+        {R"({"compile_limits": {"cpu_seconds": 2147483648}})", ".compile_limits.cpu_seconds: wrong type"},
+    };
+    for (const auto& [text, message] : cases)
+        EXPECT_NE(error_of(text).find(message), std::string::npos) << text << " -> " << error_of(text);
+}
+
+TEST(GraderConfig, TakesNumbersThatFitAsTheyAre) {
+    const auto c = grader::parse_config(
+        R"({"seed": 4294967295, "times": [0, 1.5], "points": {"stage1": 20.5}, "random_poses": 1000,
+            "stage_limits": {"wall_seconds": 2.5, "memory_mib": 0, "output_kib": 3},
+            "compile_limits": {"file_mib": 17592186044415}})",
+        "in memory");
+    EXPECT_EQ(c.seed, 4294967295u);
+    EXPECT_EQ(c.times, (std::vector<float>{0.f, 1.5f}));
+    EXPECT_EQ(c.points.at("stage1"), 20.5);
+    EXPECT_EQ(c.random_poses, 1000);
+    EXPECT_EQ(c.stage_limits.wall_seconds, 2.5);
+    EXPECT_EQ(c.stage_limits.memory_bytes, 0u);
+    EXPECT_EQ(c.stage_limits.output_bytes, 3u << 10);
+    EXPECT_EQ(c.compile_limits.file_bytes, std::size_t{17592186044415} << 20);
+}
+
 TEST(GraderConfig, InMemoryTextReadsLikeTheFile) {
     const std::string text = "// a comment\n{\"seed\": 7, /* another */ \"points\": {\"images\": 0}}";
     const auto c = grader::parse_config(text, "in memory");

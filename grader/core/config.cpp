@@ -5,13 +5,51 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace grader {
 namespace {
 
 using json = nlohmann::json;
+
+template <class T> constexpr bool is_vector = false;
+template <class T> constexpr bool is_vector<std::vector<T>> = true;
+
+// Whether `v` holds a value of T exactly. nlohmann_json's get<T>() would also take true for 1, cut
+// 2.5 to 2 and wrap -1 to 4294967295, and a number beyond an int's range is undefined behaviour.
+template <class T> bool holds(const json& v) {
+    if constexpr (is_vector<T>) {
+        return v.is_array() && std::all_of(v.begin(), v.end(), holds<typename T::value_type>);
+    } else if constexpr (std::is_integral_v<T>) {
+        if (v.is_number_unsigned()) return std::in_range<T>(v.get<std::uint64_t>());
+        return v.is_number_integer() && std::in_range<T>(v.get<std::int64_t>());
+    } else {
+        static_assert(std::is_floating_point_v<T>);
+        return v.is_number() && std::abs(v.get<double>()) <= std::numeric_limits<T>::max();
+    }
+}
+
+// What holds<T> accepts, for the message.
+template <class T> std::string expected() {
+    if constexpr (is_vector<T>) {
+        return "an array, each " + expected<typename T::value_type>();
+    } else if constexpr (std::is_integral_v<T>) {
+        return "an integer within " + std::to_string(std::numeric_limits<T>::min()) + ".." +
+               std::to_string(std::numeric_limits<T>::max());
+    } else if constexpr (std::is_same_v<T, float>) {
+        return "a number within float's range";
+    } else {
+        return "a number";
+    }
+}
 
 // Reads the JSON fields a section knows, and says which key was wrong, and where.
 class section {
@@ -23,11 +61,21 @@ class section {
     template <class T> void read(const char* key, T& value) {
         known_.push_back(key);
         if (!object_.contains(key)) return;
-        try {
-            value = object_.at(key).get<T>();
-        } catch (const json::exception&) {
-            throw grader_error(where_ + "." + key + ": wrong type (" + object_.at(key).dump() + ")");
-        }
+        const json& v = object_.at(key);
+        if (!holds<T>(v))
+            throw grader_error(where_ + "." + key + ": wrong type (" + v.dump() + "), expected " +
+                               expected<T>());
+        value = v.get<T>();
+    }
+
+    // A size in units of 2^shift bytes (MiB: 20, KiB: 10): a whole number whose bytes fit a size_t.
+    void read_size(const char* key, std::size_t& bytes, int shift) {
+        std::uint64_t units = bytes >> shift;
+        read(key, units);
+        if (units > (std::numeric_limits<std::size_t>::max() >> shift))
+            throw grader_error(where_ + "." + key + ": " + std::to_string(units) + " is too large, at most " +
+                               std::to_string(std::numeric_limits<std::size_t>::max() >> shift));
+        bytes = static_cast<std::size_t>(units) << shift;
     }
 
     section sub(const char* key) {
@@ -51,19 +99,13 @@ class section {
 };
 
 void read_limits(section s, process_limits& l) {
-    double memory_mib = static_cast<double>(l.memory_bytes >> 20),
-           file_mib = static_cast<double>(l.file_bytes >> 20),
-           output_kib = static_cast<double>(l.output_bytes >> 10);
     s.read("wall_seconds", l.wall_seconds);
     s.read("cpu_seconds", l.cpu_seconds);
-    s.read("memory_mib", memory_mib);
+    s.read_size("memory_mib", l.memory_bytes, 20);
     s.read("processes", l.processes);
-    s.read("file_mib", file_mib);
-    s.read("output_kib", output_kib);
+    s.read_size("file_mib", l.file_bytes, 20);
+    s.read_size("output_kib", l.output_bytes, 10);
     s.finish();
-    l.memory_bytes = static_cast<std::size_t>(memory_mib) << 20;
-    l.file_bytes = static_cast<std::size_t>(file_mib) << 20;
-    l.output_bytes = static_cast<std::size_t>(output_kib) << 10;
 }
 
 } // namespace

@@ -42,7 +42,9 @@ struct grader_config {
 };
 
 // Reads a JSON config over the defaults; throws grader_error naming the file and the key for an
-// unknown key or a value of the wrong type, so that a typo never passes silently.
+// unknown key or a value of the wrong type, so that a typo never passes silently. A number must
+// fit its setting as it is: an integer in range for counts, sizes and the seed (no 2.5, no -1 for
+// the seed, no true for 1), within float's range for a float.
 grader_config load_config(const std::filesystem::path& file);
 
 // The same on a config's text already in memory (the fuzz target uses this); `name` stands for the

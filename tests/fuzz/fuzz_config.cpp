@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace {
 
@@ -28,16 +29,15 @@ template <class T> void same_integer(const json* v, T loaded) {
     if (v == nullptr) return;
     FUZZ_CHECK(v->is_number_integer());
     if (v->is_number_unsigned())
-        FUZZ_CHECK(loaded >= 0 && v->get<std::uint64_t>() == static_cast<std::uint64_t>(loaded));
+        FUZZ_CHECK(std::cmp_equal(v->get<std::uint64_t>(), loaded));
     else
-        FUZZ_CHECK(v->get<std::int64_t>() == static_cast<std::int64_t>(loaded));
+        FUZZ_CHECK(std::cmp_equal(v->get<std::int64_t>(), loaded));
 }
 
-// A size in units of 2^shift bytes (memory_mib, file_mib, output_kib): an integer, exactly.
+// A size in units of 2^shift bytes (memory_mib, file_mib, output_kib): a whole number, exactly.
 void same_size(const json* v, std::size_t loaded_bytes, int shift) {
     if (v == nullptr) return;
-    FUZZ_CHECK(v->is_number_unsigned());
-    FUZZ_CHECK(v->get<std::uint64_t>() == loaded_bytes >> shift);
+    same_integer(v, loaded_bytes >> shift);
     FUZZ_CHECK((loaded_bytes >> shift) << shift == loaded_bytes);
 }
 

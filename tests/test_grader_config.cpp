@@ -92,7 +92,7 @@ TEST(GraderConfig, RefusesNumbersThatDoNotFitTheirSetting) {
         {R"({"seed": -1})", ".seed: wrong type (-1), expected an integer within 0..4294967295"},
         {R"({"tolerances": {"easing": 1e300}})", ".tolerances.easing: wrong type (1e+300)"},
         {R"({"tolerances": {"image_neighbourhood": 1.5}})", ".tolerances.image_neighbourhood: wrong type"},
-        {R"({"times": [0, 1e39]})", ".times: wrong type ([0,1e+39]), expected an array, each a number"},
+        {R"({"times": [0, 1e39]})", ".times[1]: wrong type (1e+39), expected a number within float's range"},
         {R"({"points": {"stage1": false}})", ".points.stage1: wrong type (false), expected a number"},
         {R"({"stage_limits": {"memory_mib": -1}})", ".stage_limits.memory_mib: wrong type (-1)"},
         {R"({"stage_limits": {"memory_mib": 1e30}})", ".stage_limits.memory_mib: wrong type"},
@@ -119,6 +119,20 @@ TEST(GraderConfig, TakesNumbersThatFitAsTheyAre) {
     EXPECT_EQ(c.stage_limits.memory_bytes, 0u);
     EXPECT_EQ(c.stage_limits.output_bytes, 3u << 10);
     EXPECT_EQ(c.compile_limits.file_bytes, std::size_t{17592186044415} << 20);
+}
+
+// A config of deeply nested brackets is refused, not a stack overflow (found by probing the fuzz
+// target with large inputs): each section held a copy of its JSON, and nlohmann_json copies (and
+// dumps, for the message) recursively. Its parser and destructor do not recurse.
+TEST(GraderConfig, RefusesDeeplyNestedValues) {
+    const std::size_t depth = 1'000'000;
+    const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+    EXPECT_NE(error_of(deep).find(": expected an object"), std::string::npos);
+    EXPECT_NE(error_of(R"({"points": )" + deep + "}").find(".points: expected an object"), std::string::npos);
+    EXPECT_NE(error_of(R"({"times": )" + deep + "}").find(".times[0]: wrong type (array)"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"seed": )" + deep + "}").find(".seed: wrong type (array)"), std::string::npos);
+    EXPECT_NE(error_of(R"({"unknown": )" + deep + "}").find("unknown key 'unknown'"), std::string::npos);
 }
 
 TEST(GraderConfig, InMemoryTextReadsLikeTheFile) {

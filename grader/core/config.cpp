@@ -23,12 +23,11 @@ using json = nlohmann::json;
 template <class T> constexpr bool is_vector = false;
 template <class T> constexpr bool is_vector<std::vector<T>> = true;
 
-// Whether `v` holds a value of T exactly. nlohmann_json's get<T>() would also take true for 1, cut
-// 2.5 to 2 and wrap -1 to 4294967295, and a number beyond an int's range is undefined behaviour.
+// Whether `v` holds a number of type T exactly. nlohmann_json's get<T>() would also take true for
+// 1, cut 2.5 to 2 and wrap -1 to 4294967295, and a number beyond an int's range is undefined
+// behaviour.
 template <class T> bool holds(const json& v) {
-    if constexpr (is_vector<T>) {
-        return v.is_array() && std::all_of(v.begin(), v.end(), holds<typename T::value_type>);
-    } else if constexpr (std::is_integral_v<T>) {
+    if constexpr (std::is_integral_v<T>) {
         if (v.is_number_unsigned()) return std::in_range<T>(v.get<std::uint64_t>());
         return v.is_number_integer() && std::in_range<T>(v.get<std::int64_t>());
     } else {
@@ -39,9 +38,7 @@ template <class T> bool holds(const json& v) {
 
 // What holds<T> accepts, for the message.
 template <class T> std::string expected() {
-    if constexpr (is_vector<T>) {
-        return "an array, each " + expected<typename T::value_type>();
-    } else if constexpr (std::is_integral_v<T>) {
+    if constexpr (std::is_integral_v<T>) {
         return "an integer within " + std::to_string(std::numeric_limits<T>::min()) + ".." +
                std::to_string(std::numeric_limits<T>::max());
     } else if constexpr (std::is_same_v<T, float>) {
@@ -51,6 +48,12 @@ template <class T> std::string expected() {
     }
 }
 
+// A wrong value for a message: a scalar as written, an array or an object by its kind only (it may
+// be nested deep enough for the recursive dump() to overflow the stack).
+std::string shown(const json& v) {
+    return v.is_structured() ? std::string(v.type_name()) : v.dump();
+}
+
 // Reads the JSON fields a section knows, and says which key was wrong, and where.
 class section {
   public:
@@ -58,13 +61,23 @@ class section {
         if (!object_.is_object()) throw grader_error(where_ + ": expected an object");
     }
 
+    // A number, or an array of numbers (each named by its index when wrong).
     template <class T> void read(const char* key, T& value) {
         known_.push_back(key);
         if (!object_.contains(key)) return;
         const json& v = object_.at(key);
-        if (!holds<T>(v))
-            throw grader_error(where_ + "." + key + ": wrong type (" + v.dump() + "), expected " +
-                               expected<T>());
+        const std::string where = where_ + "." + key;
+        if constexpr (is_vector<T>) {
+            using element = typename T::value_type;
+            if (!v.is_array())
+                throw grader_error(where + ": wrong type (" + shown(v) + "), expected an array of numbers");
+            for (std::size_t i = 0; i < v.size(); ++i)
+                if (!holds<element>(v[i]))
+                    throw grader_error(where + "[" + std::to_string(i) + "]: wrong type (" + shown(v[i]) +
+                                       "), expected " + expected<element>());
+        } else if (!holds<T>(v)) {
+            throw grader_error(where + ": wrong type (" + shown(v) + "), expected " + expected<T>());
+        }
         value = v.get<T>();
     }
 
@@ -80,7 +93,8 @@ class section {
 
     section sub(const char* key) {
         known_.push_back(key);
-        return section(object_.contains(key) ? object_.at(key) : json::object(), where_ + "." + key);
+        static const json empty = json::object(); // a missing section: the defaults stay
+        return section(object_.contains(key) ? object_.at(key) : empty, where_ + "." + key);
     }
 
     bool has(const char* key) const { return object_.contains(key); }
@@ -93,7 +107,7 @@ class section {
     }
 
   private:
-    json object_; // a copy: small, and a missing section is a temporary
+    const json& object_; // never a copy: copying a deeply nested value overflows the stack
     std::string where_;
     std::vector<std::string> known_;
 };

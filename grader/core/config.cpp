@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
 namespace grader {
@@ -19,8 +20,11 @@ namespace {
 
 using json = nlohmann::json;
 
-// A value as the message shows it: on one line (dump escapes newlines), and not too long.
+// A value as the message shows it: on one line (dump escapes newlines), and not too long; an array
+// or an object by its kind only (it may be nested deep enough for the recursive dump() to
+// overflow the stack).
 std::string shown(const json& value) {
+    if (value.is_structured()) return value.type_name();
     std::string text = value.dump();
     if (text.size() > 60) text = text.substr(0, 57) + "...";
     return text;
@@ -36,9 +40,10 @@ std::string number_text(double x) {
 // large as a float's is no bound of the setting, only of the type.
 template <class T> T number(const json& value, const std::string& where, double min, double max) {
     if (!value.is_number()) throw grader_error(where + ": expected a number, got " + shown(value));
-    const double x = value.get<double>();
-    if (std::is_integral_v<T> && x != std::floor(x))
+    // A count is written as one (192, not 192.0 or 1.92e2): what is read is what the file says.
+    if (std::is_integral_v<T> && !value.is_number_integer())
         throw grader_error(where + ": expected a whole number, got " + shown(value));
+    const double x = value.get<double>();
     if (x >= min && x <= max) return static_cast<T>(x);
     std::string range = "must be within " + number_text(min) + ".." + number_text(max);
     if (max >= std::numeric_limits<float>::max()) // no bound of the setting's own, only its type's
@@ -90,7 +95,8 @@ class section {
 
     section sub(const char* key) {
         known_.push_back(key);
-        return section(object_.contains(key) ? object_.at(key) : json::object(), file_,
+        static const json empty = json::object(); // a missing section: the defaults stay
+        return section(object_.contains(key) ? object_.at(key) : empty, file_,
                        path_.empty() ? key : path_ + "." + key);
     }
 
@@ -107,7 +113,7 @@ class section {
         return file_ + ": " + (path_.empty() ? "" : path_ + ".") + key;
     }
 
-    json object_; // a copy: small, and a missing section is a temporary
+    const json& object_; // never a copy: copying a deeply nested value overflows the stack
     std::string file_, path_;
     std::vector<std::string> known_;
 };
@@ -174,7 +180,7 @@ std::string without_id(const char* what) {
     return what[0] == '[' && end ? end + 2 : what;
 }
 
-json parse_file(const std::filesystem::path& file) {
+std::string read_file(const std::filesystem::path& file) {
     const std::string name = file.string();
     std::error_code error;
     if (std::filesystem::is_directory(file, error))
@@ -184,10 +190,14 @@ json parse_file(const std::filesystem::path& file) {
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw grader_error(name + ": cannot read the config: " + std::strerror(errno));
+    return text.str();
+}
+
+json parse_document(std::string_view text, const std::string& name) {
     parse_position position;
     try {
         return json::parse(
-            text.str(),
+            text,
             [&](int, json::parse_event_t event, json& parsed) { return position.follow(event, parsed); },
             /*allow_exceptions=*/true, /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
@@ -201,9 +211,13 @@ json parse_file(const std::filesystem::path& file) {
 } // namespace
 
 grader_config load_config(const std::filesystem::path& file) {
-    const json document = parse_file(file);
+    return parse_config(read_file(file), file.string());
+}
+
+grader_config parse_config(std::string_view text, const std::string& name) {
+    const json document = parse_document(text, name);
     grader_config c;
-    section root(document, file.string(), "");
+    section root(document, name, "");
     section points = root.sub("points");
     for (auto& [id, value] : c.points) points.read(id.c_str(), value, 0, 1e6);
     points.finish();

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grader {
@@ -51,6 +52,12 @@ struct grader_config {
 // Reads a JSON config over the defaults; throws grader_error naming the file and the key for an
 // unknown key, a value of the wrong type or out of its range (a negative time, a tolerance below
 // zero, a limit of zero...), so that a typo never passes silently. One line: "file: key: what".
+// A number must fit its setting as it is: a whole number written as one for counts, sizes and the
+// seed (no 2.5, no 192.0, no true for 1), within float's range for a float.
 grader_config load_config(const std::filesystem::path& file);
+
+// The same on a config's text already in memory (the fuzz target uses this); `name` stands for the
+// file's path in the messages.
+grader_config parse_config(std::string_view text, const std::string& name);
 
 } // namespace grader

@@ -12,14 +12,25 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SKINNING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKINNING_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKINNING_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKINNING_FUZZ "Build the libFuzzer targets of tests/fuzz and their short runs as tests (clang)" OFF)
 # The slides and the student handout are checked in the plain build only: sanitizers add nothing there.
 include(CMakeDependentOption)
 cmake_dependent_option(SKINNING_BUILD_SLIDES "The slides' figures and PDFs (target slides) and their tests" ON
-  "NOT SKINNING_SANITIZE" OFF)
+  "NOT SKINNING_SANITIZE;NOT SKINNING_FUZZ" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SKINNING_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SKINNING_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKINNING_FUZZ needs clang for libFuzzer: use the fuzz preset")
+  endif()
+  # Coverage feedback and the sanitizers in all the code the fuzzers run; only the fuzzers link
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -41,9 +52,14 @@ add_subdirectory(reference)
 add_subdirectory(tools)
 add_subdirectory(grader)
 
-if(SKINNING_BUILD_TESTS)
+if(SKINNING_BUILD_TESTS OR SKINNING_FUZZ)
   enable_testing()
+endif()
+if(SKINNING_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(SKINNING_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SKINNING_BUILD_BENCHMARKS)
   add_subdirectory(bench)

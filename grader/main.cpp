@@ -7,6 +7,7 @@
 #include "report/console.hpp"
 #include "report/report_files.hpp"
 
+#include <csignal>
 #include <iostream>
 #include <unistd.h>
 
@@ -34,6 +35,8 @@ OUT/<folder>/, and OUT/class.csv and OUT/class.md sum up the class.
 Exit code: 0 all checks passed, 1 some check did not pass, 2 wrong usage, 3 the grader could not run.
 )";
 
+const char* see_help = " (grade --help lists the options)";
+
 struct arguments {
     fs::path folder, class_dir, config, out = "grade-report";
     bool colour = isatty(STDOUT_FILENO) != 0;
@@ -46,7 +49,11 @@ arguments parse(int argc, char** argv) {
         const std::string arg = argv[i];
         auto value = [&]() -> std::string {
             if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-            return argv[++i];
+            const std::string next = argv[++i];
+            if (next.empty()) throw std::invalid_argument(arg + " needs a value, not an empty one");
+            if (next.rfind("--", 0) == 0)
+                throw std::invalid_argument(arg + " needs a value before the option '" + next + "'");
+            return next;
         };
         if (arg == "--help" || arg == "-h")
             a.help = true;
@@ -71,6 +78,43 @@ arguments parse(int argc, char** argv) {
     return a;
 }
 
+// An error message as the one line on stderr the README promises, whatever a path in it holds.
+std::string one_line(std::string text) {
+    for (std::size_t at = 0; (at = text.find_first_of("\r\n", at)) != std::string::npos; at += 2)
+        text.replace(at, 1, text[at] == '\n' ? "\\n" : "\\r");
+    return text;
+}
+
+// The reports' folder, made if missing: a file in its place stops the grader before any grading.
+void make_out_folder(const fs::path& out) {
+    std::error_code error;
+    if (fs::exists(out, error) && !fs::is_directory(out, error))
+        throw grader::grader_error("--out " + out.string() + ": not a folder");
+    fs::create_directories(out, error);
+    if (error)
+        throw grader::grader_error("--out " + out.string() + ": cannot make the folder: " + error.message());
+}
+
+// Ctrl-C, a kill or a closed terminal: the children, in process groups of their own that Ctrl-C
+// does not reach, are killed, then the grader ends by the same signal (SA_RESETHAND made it the
+// default again). Reports not written yet stay absent; those written are whole (replace_file).
+extern "C" void stop(int signal) {
+    grader::stop_children();
+    std::raise(signal);
+}
+
+void stop_on_signals() {
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction action {};
+        action.sa_handler = stop;
+        action.sa_flags = SA_RESETHAND;
+        sigemptyset(&action.sa_mask);
+        struct sigaction before {};
+        sigaction(s, &action, &before);
+        if (before.sa_handler == SIG_IGN) sigaction(s, &before, nullptr); // nohup, a background job
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -78,15 +122,16 @@ int main(int argc, char** argv) {
     try {
         args = parse(argc, argv);
     } catch (const std::invalid_argument& e) {
-        std::cerr << "grade: " << e.what() << "\n\n" << usage;
+        std::cerr << "grade: " << one_line(e.what()) << see_help << '\n';
         return bad_usage;
     }
     if (args.help) {
         std::cout << usage;
         return all_passed;
     }
-    grader::preload_image_plugin(); // on a thread of its own, while the submission builds
+    stop_on_signals();
     try {
+        // Everything the command line names is checked before any grading starts.
         grader::grade_request request;
         request.recipe = grader::load_recipe(GRADER_RECIPE);
         const fs::path source = request.recipe.source_dir;
@@ -94,13 +139,18 @@ int main(int argc, char** argv) {
         request.model_dir = source / "assets/human";
         request.out_dir = args.out;
         request.cache_dir = GRADER_CACHE_DIR;
-        fs::create_directories(request.out_dir);
+        std::vector<fs::path> class_folders;
         if (!args.class_dir.empty())
-            return grader::grade_class(request, args.class_dir, args.out, std::cout) ? all_passed
-                                                                                     : some_failed;
+            class_folders = grader::class_folders(args.class_dir);
+        else
+            request.work = args.folder.empty() ? grader::working_tree_submission(source)
+                                               : grader::find_submission(args.folder, args.out);
+        make_out_folder(request.out_dir);
+        grader::preload_image_plugin(); // on a thread of its own, while the submission builds
+        if (!args.class_dir.empty())
+            return grader::grade_class(request, class_folders, args.out, std::cout) ? all_passed
+                                                                                    : some_failed;
 
-        request.work = args.folder.empty() ? grader::working_tree_submission(source)
-                                           : grader::find_submission(args.folder, args.out);
         const grader::grade_report report = grader::grade(request);
         grader::write_console(std::cout, report, args.colour);
         grader::write_reports(report, args.out);
@@ -108,7 +158,7 @@ int main(int argc, char** argv) {
                   << ", report.xml (JUnit), report.md; images in " << (args.out / "images").string() << "\n";
         return report.all_passed() ? all_passed : some_failed;
     } catch (const std::exception& e) {
-        std::cerr << "grade: " << e.what() << '\n';
+        std::cerr << "grade: " << one_line(e.what()) << '\n';
         return cannot_run;
     }
 }

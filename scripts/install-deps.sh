@@ -16,6 +16,7 @@ packages=(
   xvfb xauth            # the window test runs under a virtual X server
   bubblewrap            # the grader confines student code with it
   libxml2-utils         # xmllint: the tests check the JUnit report is well-formed XML
+  clang-14 libclang-rt-14-dev  # the fuzz preset: clang++-14 and its libFuzzer and sanitizer runtimes
 )
 
 for arg in "$@"; do

@@ -13,6 +13,10 @@ option(SKINNING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKINNING_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKINNING_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKINNING_FUZZ "Build the libFuzzer targets of tests/fuzz and their short runs as tests (clang)" OFF)
+# The slides and the student handout are checked in the plain build only: sanitizers add nothing there.
+include(CMakeDependentOption)
+cmake_dependent_option(SKINNING_BUILD_SLIDES "The slides' figures and PDFs (target slides) and their tests" ON
+  "NOT SKINNING_SANITIZE;NOT SKINNING_FUZZ" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SKINNING_SANITIZE)
@@ -59,4 +63,7 @@ if(SKINNING_FUZZ)
 endif()
 if(SKINNING_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SKINNING_BUILD_SLIDES)
+  add_subdirectory(slides)
 endif()

@@ -5,12 +5,11 @@
 // indices and bone ids in range, weights summing to 255 +- 1, finite positions, finite non-zero
 // normals) and be exactly the file's values: written back, it gives the same bytes.
 
-#include "fuzz_check.hpp"
+#include "counted_input.hpp"
 #include "model/byte_writer.hpp"
 #include "model/load_model.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace {
 
@@ -21,24 +20,17 @@ bool finite(const glm::vec3& v) {
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size == 0) return 0;
-    const int bone_count = data[0] % 66;
-    const bool bone_count_valid = bone_count >= 1 && bone_count <= max_bones;
-    const std::string_view file = fuzz::bytes(data + 1, size - 1);
-    const std::string name = "mesh.bin";
-    mesh m;
-    try {
-        m = fw::parse_mesh(file, name, bone_count);
-    } catch (const std::invalid_argument&) {
-        FUZZ_CHECK(!bone_count_valid);
-        return 0;
-    } catch (const fw::asset_error& e) {
-        FUZZ_CHECK(bone_count_valid);
-        FUZZ_CHECK(fuzz::names_file(e.what(), name));
-        return 0;
-    }
+    int bone_count = 0;
+    const auto loaded = fuzz::parse_counted(
+        data, size, "mesh.bin",
+        [](std::string_view file, const std::string& name, int count) {
+            return fw::parse_mesh(file, name, count);
+        },
+        bone_count);
+    if (!loaded) return 0;
+    const std::string_view file = fuzz::bytes(data + 1, size - 1); // what loaded, for the round trip
+    const mesh& m = *loaded;
 
-    FUZZ_CHECK(bone_count_valid);
     FUZZ_CHECK(!m.vertices.empty());
     FUZZ_CHECK(!m.indices.empty() && m.indices.size() % 3 == 0);
     fw::byte_writer written;

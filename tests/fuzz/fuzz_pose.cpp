@@ -5,32 +5,24 @@
 // bone, unit rotations, finite positive scales, finite translations) and be exactly the file's
 // values: written back, it gives the same bytes.
 
-#include "fuzz_check.hpp"
+#include "counted_input.hpp"
 #include "model/byte_writer.hpp"
 #include "model/load_model.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size == 0) return 0;
-    const int bone_count = data[0] % 66;
-    const bool bone_count_valid = bone_count >= 1 && bone_count <= max_bones;
-    const std::string_view file = fuzz::bytes(data + 1, size - 1);
-    const std::string name = "pose_0.bin";
-    pose p;
-    try {
-        p = fw::parse_pose(file, name, bone_count);
-    } catch (const std::invalid_argument&) {
-        FUZZ_CHECK(!bone_count_valid);
-        return 0;
-    } catch (const fw::asset_error& e) {
-        FUZZ_CHECK(bone_count_valid);
-        FUZZ_CHECK(fuzz::names_file(e.what(), name));
-        return 0;
-    }
+    int bone_count = 0;
+    const auto loaded = fuzz::parse_counted(
+        data, size, "pose_0.bin",
+        [](std::string_view file, const std::string& name, int count) {
+            return fw::parse_pose(file, name, count);
+        },
+        bone_count);
+    if (!loaded) return 0;
+    const std::string_view file = fuzz::bytes(data + 1, size - 1); // what loaded, for the round trip
+    const pose& p = *loaded;
 
-    FUZZ_CHECK(bone_count_valid);
     FUZZ_CHECK(p.size() == static_cast<std::size_t>(bone_count));
     fw::byte_writer written;
     for (const bone_pose& b : p) {

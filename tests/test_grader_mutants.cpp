@@ -107,6 +107,14 @@ fs::path make_submission(const json& c, const fs::path& dir) {
     return folder;
 }
 
+// A submission folder holding two of the project's files (paths relative to the project).
+fs::path copy_submission(const char* stages, const char* shader, const fs::path& folder) {
+    fs::create_directories(folder);
+    fs::copy_file(source_dir / stages, folder / "stages.cpp");
+    fs::copy_file(source_dir / shader, folder / "skinning.vert");
+    return folder;
+}
+
 struct graded {
     int exit_code;
     std::string output;
@@ -222,10 +230,8 @@ INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariant, testing::ValuesIn(names("c
 
 TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path dir = fresh_dir("skeleton");
-    const fs::path folder = dir / "submission";
-    fs::create_directories(folder);
-    fs::copy_file(source_dir / "student/stages.cpp", folder / "stages.cpp");
-    fs::copy_file(source_dir / "shaders/skinning.vert", folder / "skinning.vert");
+    const fs::path folder =
+        copy_submission("student/stages.cpp", "shaders/skinning.vert", dir / "submission");
     const graded g = grade(folder, dir);
     EXPECT_EQ(g.exit_code, 1) << g.output;
     EXPECT_EQ(g.report["points"], 0) << g.output;
@@ -274,10 +280,8 @@ void expect_identical_reports(const fs::path& folder, const fs::path& dir, int r
 
 TEST(Grading, TheSameSubmissionGivesIdenticalReports) {
     const fs::path dir = fresh_dir("identical");
-    const fs::path reference = dir / "reference";
-    fs::create_directories(reference);
-    fs::copy_file(source_dir / "reference/stages.cpp", reference / "stages.cpp");
-    fs::copy_file(source_dir / "reference/skinning.vert", reference / "skinning.vert");
+    const fs::path reference =
+        copy_submission("reference/stages.cpp", "reference/skinning.vert", dir / "reference");
     expect_identical_reports(reference, dir / "graded-reference", 10);
     // A failing submission's diagnoses and details too.
     expect_identical_reports(make_submission(find("mutants", "parent_on_wrong_side"), dir),

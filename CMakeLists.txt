@@ -41,6 +41,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # pkg-config rather than OpenImageIO's CMake config: Debian's config names OpenCV headers and
 # command-line tools that the library itself does not need.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # Where the programs find shaders and assets when no flag says otherwise: the source tree, so that a
 # student's edit to a shader shows at the next run without a rebuild.

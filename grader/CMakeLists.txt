@@ -72,7 +72,8 @@ add_library(grader_core STATIC
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 # skinning_gl for reading shaders and writing images; the stage functions are never linked here.
-target_link_libraries(grader_core PUBLIC grader_report skinning_gl nlohmann_json::nlohmann_json)
+target_link_libraries(grader_core PUBLIC grader_report skinning_gl nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::XXHASH)
 
 # The image comparison, opened by the grader at run time (images/frame_compare.hpp says why).
 add_library(grader_images MODULE images/frame_compare.cpp)

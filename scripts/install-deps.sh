@@ -12,6 +12,7 @@ packages=(
   libgl-dev libosmesa6-dev mesa-common-dev  # OpenGL headers, headless rendering (llvmpipe)
   libopenimageio-dev openimageio-tools  # PNG files and image comparison; oiiotool/idiff for looking
   nlohmann-json3-dev    # the grader's config and reports
+  libxxhash-dev         # the grader's cache names: a fast hash of the runner and the model
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth            # the window test runs under a virtual X server
   bubblewrap            # the grader confines student code with it

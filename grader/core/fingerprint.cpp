@@ -1,29 +1,37 @@
 #include "core/fingerprint.hpp"
 
+#include <xxhash.h>
+
+#include <array>
+#include <cstdio>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
+#include <memory>
 
 namespace grader {
 
-fingerprint& fingerprint::add(const std::string& text) {
-    for (unsigned char c : text) hash_ = (hash_ ^ c) * 1099511628211ull;
-    // A separator, so that "ab" + "c" differs from "a" + "bc".
-    hash_ = (hash_ ^ 0xff) * 1099511628211ull;
+// Each piece is hashed on its own, seeded with the hash so far: "ab" + "c" differs from "a" + "bc".
+fingerprint& fingerprint::add(std::string_view text) {
+    hash_ = XXH3_64bits_withSeed(text.data(), text.size(), hash_);
     return *this;
 }
 
 fingerprint& fingerprint::add_file(const std::filesystem::path& file) {
+    add(file.filename().string());
     std::ifstream in(file, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return add(file.filename().string()).add(bytes.str());
+    if (!in) return *this;
+    const std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> state(XXH3_createState(), XXH3_freeState);
+    XXH3_64bits_reset_withSeed(state.get(), hash_);
+    std::array<char, 1 << 16> buffer;
+    while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0)
+        XXH3_64bits_update(state.get(), buffer.data(), static_cast<std::size_t>(in.gcount()));
+    hash_ = XXH3_64bits_digest(state.get());
+    return *this;
 }
 
 std::string fingerprint::hex() const {
-    std::ostringstream text;
-    text << std::hex << std::setw(16) << std::setfill('0') << hash_;
-    return text.str();
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_));
+    return text;
 }
 
 } // namespace grader

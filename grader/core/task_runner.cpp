@@ -5,7 +5,6 @@
 #include "runner/wire.hpp"
 
 #include <fstream>
-#include <iterator>
 
 #include <csignal>
 #include <cstdlib>
@@ -119,12 +118,15 @@ task_reply task_runner::run(task t, const std::string& request) const {
         cache_dir_ /
         (fingerprint().add(cache_salt_).add(std::to_string(static_cast<unsigned>(t))).add(request).hex() +
          ".reply");
-    if (std::ifstream in{entry, std::ios::binary}) {
+    if (std::ifstream in{entry, std::ios::binary | std::ios::ate}) {
         task_reply cached;
         cached.ok = true;
         cached.status = reply_status::ok;
-        cached.payload.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        return cached;
+        // In one read: stage 3's replies are megabytes.
+        cached.payload.resize(static_cast<std::size_t>(in.tellg()));
+        in.seekg(0);
+        if (in.read(cached.payload.data(), static_cast<std::streamsize>(cached.payload.size())))
+            return cached;
     }
     task_reply reply = run_child_task(t, request);
     if (reply.ok) {
@@ -149,10 +151,10 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
                                                             vertex_shader_, recipe_.source_dir / "shaders",
                                                             recipe_.source_dir / "grader/shaders"});
     // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
-    const child_outcome outcome = run_child(argv, request, folder.path, limits_,
-                                            {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1",
-                                             "ASAN_OPTIONS=" + sanitizer_options(limits_)},
-                                            jail);
+    child_outcome outcome = run_child(argv, request, folder.path, limits_,
+                                      {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1",
+                                       "ASAN_OPTIONS=" + sanitizer_options(limits_)},
+                                      jail);
     if (std::getenv("GRADER_TIMING"))
         std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t),
                      library_dir_.filename().c_str(), outcome.seconds);
@@ -186,7 +188,9 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
             return reply;
         }
         reply.status = static_cast<reply_status>(in.u32());
-        reply.payload = in.bytes(outcome.reply.size() - 8);
+        // Moved rather than copied out of the reply: stage 3's is megabytes.
+        reply.payload = std::move(outcome.reply);
+        reply.payload.erase(0, 8);
     } catch (const wire_error&) {
         reply.problem = "sent a reply cut short";
         return reply;

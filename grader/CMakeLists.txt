@@ -57,12 +57,14 @@ add_library(grader_core STATIC
   report/report_files.cpp
   checks/context.cpp
   checks/image_plugin.cpp
+  checks/image_service_client.cpp
   checks/images.cpp
   checks/stage1_static_pose.cpp
   checks/stage2_bone_uniforms.cpp
   checks/stage3_skinning.cpp
   checks/stage4_interpolation.cpp
   checks/stage5_easing.cpp
+  images/image_service.cpp
   runner/wire.cpp
   sandbox/child_process.cpp
   sandbox/sandbox.cpp
@@ -75,15 +77,23 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(grader_core PUBLIC grader_report skinning_gl nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::XXHASH)
 
-# The image comparison, opened by the grader at run time (images/frame_compare.hpp says why).
-add_library(grader_images MODULE images/frame_compare.cpp)
-target_include_directories(grader_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_images PRIVATE PkgConfig::OIIO)
-target_compile_definitions(grader_core PRIVATE GRADER_IMAGE_PLUGIN="$<TARGET_FILE:grader_images>")
+# The image comparison (images/frame_compare.hpp), in two forms: the image service, which keeps
+# OpenImageIO loaded between gradings (images/image_service.hpp), and the plugin that the grader
+# opens at run time where the service does not answer.
+add_library(grader_frame_compare OBJECT images/frame_compare.cpp)
+set_target_properties(grader_frame_compare PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(grader_frame_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_frame_compare PUBLIC PkgConfig::OIIO)
+add_library(grader_images MODULE $<TARGET_OBJECTS:grader_frame_compare>)
+target_link_libraries(grader_images PRIVATE grader_frame_compare)
+add_executable(grader_image_service images/image_service_main.cpp images/image_service.cpp)
+target_link_libraries(grader_image_service PRIVATE grader_frame_compare)
+target_compile_definitions(grader_core PRIVATE GRADER_IMAGE_PLUGIN="$<TARGET_FILE:grader_images>"
+  GRADER_IMAGE_SERVICE="$<TARGET_FILE:grader_image_service>")
 
 add_executable(grade main.cpp)
 target_link_libraries(grade PRIVATE grader_core)
 target_compile_definitions(grade PRIVATE GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt"
   GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 # The grader runs these: build them with it.
-add_dependencies(grade student_runner reference_stages_shared grader_images)
+add_dependencies(grade student_runner reference_stages_shared grader_images grader_image_service)

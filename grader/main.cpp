@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
             request.work = args.folder.empty() ? grader::working_tree_submission(source)
                                                : grader::find_submission(args.folder, args.out);
         make_out_folder(request.out_dir);
-        grader::preload_image_plugin(); // on a thread of its own, while the submission builds
+        grader::prepare_image_comparison(); // OpenImageIO loads while the submission builds
         if (!args.class_dir.empty())
             return grader::grade_class(request, class_folders, args.out, std::cout) ? all_passed
                                                                                     : some_failed;

@@ -45,7 +45,7 @@ check_result check_images(const grading_context& context) {
 
     const std::filesystem::path dir = context.out_dir / "images";
     std::filesystem::create_directories(dir);
-    const grader_compare_frame_fn compare = compare_frame_function();
+    const grader_compare_frame_fn compare = image_comparison();
     const tolerances& tol = context.config.tolerance;
     int matching = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {

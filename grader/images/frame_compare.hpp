@@ -1,8 +1,9 @@
 #pragma once
-// The image comparison of the images check, as a plugin (libgrader_images.so) with a C interface.
-// Why a plugin: OpenImageIO, as Debian builds it, brings about 260 libraries that take 0.4 s to
-// load; the grader opens the plugin on a second thread while the other checks run, instead of
-// paying that at start-up.
+// The image comparison of the images check, with a C interface: run by the image service
+// (image_service.hpp), or by the grader itself from a plugin (libgrader_images.so). Why not linked
+// into the grader: OpenImageIO, as Debian builds it, brings about 260 libraries that take 0.4 s to
+// load; the service loads them once for many gradings, and the plugin on a second thread while
+// the other checks run.
 
 extern "C" {
 

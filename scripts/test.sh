@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh --slides  # TeX too: the test suite builds the slides
+# The gradings of the tests leave the image service running (grader/README.md): stop it at the end.
+trap 'pkill -f "^$PWD/build/[a-z]+/grader/grader_image_service " || true' EXIT
 for preset in default asan fuzz; do
   echo "== $preset: build"
   cmake --preset "$preset" >/dev/null

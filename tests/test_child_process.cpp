@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -35,6 +37,25 @@ TEST(ChildProcess, WallClockTimeoutKillsTheChild) {
         grader::run_child({"/bin/sleep", "30"}, "", std::filesystem::temp_directory_path(), limits);
     EXPECT_TRUE(outcome.timed_out);
     EXPECT_LT(outcome.seconds, 5.0);
+}
+
+TEST(ChildProcess, ASharedFolderIsNeverHandedToTheChildsUser) {
+    // The sandbox's probe once ran its child in /tmp, and /tmp became the child's uid's.
+    const std::filesystem::path shared =
+        std::filesystem::temp_directory_path() / ("skinning-shared-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(shared);
+    std::filesystem::permissions(shared, std::filesystem::perms::all | std::filesystem::perms::sticky_bit);
+    struct stat before {};
+    ASSERT_EQ(stat(shared.c_str(), &before), 0);
+    grader::confinement jail;
+    jail.user_id = 61099;
+    const auto outcome = grader::run_child({"/bin/true"}, "", shared, {}, {}, jail);
+    EXPECT_FALSE(outcome.started);
+    EXPECT_NE(outcome.output.find("refused to hand"), std::string::npos) << outcome.output;
+    struct stat after {};
+    ASSERT_EQ(stat(shared.c_str(), &after), 0);
+    EXPECT_EQ(after.st_uid, before.st_uid);
+    std::filesystem::remove_all(shared);
 }
 
 } // namespace

@@ -2,12 +2,14 @@
 // confines the runner: what such a child can see, write, reach and be.
 
 #include "sandbox/sandbox.hpp"
+#include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace {
@@ -40,6 +42,25 @@ grader::child_outcome confined(const std::string& command, const fs::path& work,
 #define REQUIRE_BUBBLEWRAP()                                                                                 \
     if (!box().uses_bubblewrap())                                                                            \
     GTEST_SKIP() << "bubblewrap is not in force here: " << box().protections().back()
+
+// The probe of bubblewrap runs in a folder of its own, not in the temporary folder it is made in.
+TEST(Sandbox, GradingLeavesTheTemporaryFolderToItsOwner) {
+    if (geteuid() != 0) GTEST_SKIP() << "children change user only when the grader is root";
+    const folder shared;
+    fs::permissions(shared.path, fs::perms::all | fs::perms::sticky_bit);
+    fs::create_directories(shared.path / "submission");
+    for (const char* file : {"stages.cpp", "skinning.vert"})
+        fs::copy_file(source_dir / "reference" / file, shared.path / "submission" / file);
+    const auto r = test_support::run_program(
+        "TMPDIR=" + test_support::quoted(shared.path.string()) + " " + test_support::quoted(GRADE_PROGRAM) +
+        " " + test_support::quoted((shared.path / "submission").string()) + " --out " +
+        test_support::quoted((shared.path / "report").string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("cannot start"), std::string::npos) << r.output;
+    struct stat after {};
+    ASSERT_EQ(stat(shared.path.c_str(), &after), 0);
+    EXPECT_EQ(after.st_uid, 0u) << "the temporary folder was handed to uid " << after.st_uid;
+}
 
 TEST(Sandbox, ReportsWhatIsInForce) {
     const auto lines = box().protections();

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <thread>
 #include <unistd.h>
 
@@ -30,14 +31,17 @@ check_result not_compiled(const grading_context& context, const char* id, const 
     return r;
 }
 
-// GRADER_TIMING=1 prints how long each part takes, for benchmarking the grader.
+// GRADER_TIMING=1 prints how long each part takes and when it started, for benchmarking the grader.
+const auto process_start = std::chrono::steady_clock::now();
 struct timed {
     const char* what;
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     ~timed() {
+        using seconds = std::chrono::duration<double>;
         if (std::getenv("GRADER_TIMING"))
-            std::fprintf(stderr, "%s: %.3f s\n", what,
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            std::fprintf(stderr, "%s: %.3f s (from %.3f s)\n", what,
+                         seconds(std::chrono::steady_clock::now() - start).count(),
+                         seconds(start - process_start).count());
     }
 };
 
@@ -107,14 +111,20 @@ grade_report grade(const grade_request& request) {
     const grader_config& config = request.config;
     process_limits stage_limits = config.stage_limits;
     stage_limits.sanitized = request.recipe.sanitized; // the runner is; the compiler never is
-    const sandbox box(config.sandbox);
+    const sandbox box = [&] {
+        const timed t{"sandbox"};
+        return sandbox(config.sandbox);
+    }();
     // Children reach their own files in the cache by name, and list nothing there.
     std::filesystem::create_directories(request.cache_dir);
     std::filesystem::permissions(request.cache_dir, std::filesystem::perms(0711));
     remove_abandoned_scratch(request.cache_dir);
 
-    const stages_build build =
-        build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, config.compile_limits, box);
+    const stages_build build = [&] {
+        const timed t{"stages.cpp built or found built"};
+        return build_stages(request.work.stages_cpp, request.recipe, request.cache_dir, config.compile_limits,
+                            box);
+    }();
     // The children's working folders: scratch space of this run, not part of the reports.
     const std::filesystem::path work = request.cache_dir / ("work-" + std::to_string(::getpid()));
     // The student's shader, copied where the children's user may read it (the submission's own
@@ -139,6 +149,7 @@ grade_report grade(const grade_request& request) {
         if (build.ok) return run;
         return [&, id, title] { return not_compiled(context, id, title, build); };
     };
+    std::optional<timed> all_checks{"checks"};
     std::vector<check_result> checks = run_checks({
         compiled([&] { return check_stage1(context, reference_globals); }, "stage1", "Stage 1. Static pose"),
         compiled([&] { return check_stage2(context); }, "stage2", "Stage 2. Bone uniforms"),
@@ -150,6 +161,7 @@ grade_report grade(const grade_request& request) {
         compiled([&] { return check_images(context); }, "images", "Images: the whole animation"),
     });
 
+    all_checks.reset();
     // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
     check_result& images = checks.back();
     const bool nothing_done = std::all_of(checks.begin(), checks.end() - 1, [](const check_result& c) {

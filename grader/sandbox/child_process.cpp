@@ -11,6 +11,7 @@
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -128,6 +129,13 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     std::vector<std::string> command = jail.wrapper;
     command.insert(command.end(), argv.begin(), argv.end());
     const std::vector<char*> argv_pointers = pointers(command), env_pointers = pointers(env);
+    // A shared folder such as /tmp is never handed over: its owner may remove anyone's files in it.
+    struct stat folder {};
+    if (jail.user_id >= 0 && (stat(work_dir.c_str(), &folder) != 0 || (folder.st_mode & S_ISVTX))) {
+        outcome.output = "refused to hand " + work_dir.string() + " to uid " + std::to_string(jail.user_id) +
+                         ": a shared folder (sticky) or not there";
+        return outcome;
+    }
     if (jail.user_id >= 0 && chown(work_dir.c_str(), jail.user_id, jail.user_id) != 0) {
         outcome.output = "cannot hand " + work_dir.string() + " to uid " + std::to_string(jail.user_id) +
                          ": " + std::strerror(errno);

@@ -100,7 +100,15 @@ machine probe(unsigned first_user_id) {
         m.problem = "bubblewrap is not installed";
         return m;
     }
-    const fs::path here = fs::temp_directory_path();
+    // In an empty folder of its own: a child's user is given the folder it runs in, and the system's
+    // temporary folder must stay the system's.
+    std::string pattern = (fs::temp_directory_path() / "skinning-grader-probe-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) {
+        m.problem = "cannot make a folder to try bubblewrap in";
+        m.bwrap.clear();
+        return m;
+    }
+    const fs::path here = pattern;
     confinement test;
     if (geteuid() == 0) test.lease = lease_user(first_user_id, test.user_id);
     std::vector<std::string> argv = bubblewrap_command(m.bwrap, here, {});
@@ -108,6 +116,8 @@ machine probe(unsigned first_user_id) {
     process_limits limits;
     limits.wall_seconds = 10;
     const child_outcome outcome = run_child(argv, "", here, limits, {}, test);
+    std::error_code ignored;
+    fs::remove_all(here, ignored);
     if (!outcome.started || outcome.exit_code != 0) {
         std::string first_line = outcome.output.substr(0, outcome.output.find('\n'));
         m.problem = "bubblewrap cannot start here" + (first_line.empty() ? "" : ": " + first_line);

@@ -52,6 +52,7 @@ add_library(grader_core STATIC
   core/config.cpp
   core/fingerprint.cpp
   core/grade.cpp
+  core/shader_cache.cpp
   core/task_runner.cpp
   checks/compare.cpp
   report/report_files.cpp

@@ -137,10 +137,12 @@ grade_report grade(const grade_request& request) {
     task_runner reference(request.recipe, request.recipe.reference_library_dir, reference_shader,
                           request.model_dir, work / "reference", stage_limits, box);
     reference.cache_replies(request.cache_dir / "reference-replies", reference_salt(request));
-    const task_runner student(request.recipe, build.library_dir, shader, request.model_dir, work / "student",
-                              stage_limits, box);
-    const task_runner student_shader(request.recipe, request.recipe.reference_library_dir, shader,
-                                     request.model_dir, work / "student-shader", stage_limits, box);
+    task_runner student(request.recipe, build.library_dir, shader, request.model_dir, work / "student",
+                        stage_limits, box);
+    task_runner student_shader(request.recipe, request.recipe.reference_library_dir, shader,
+                               request.model_dir, work / "student-shader", stage_limits, box);
+    for (task_runner* runner : {&reference, &student, &student_shader})
+        runner->keep_compiled_shaders(request.cache_dir);
     const grading_context context{config, human, student, reference, student_shader, request.out_dir};
     const auto reference_globals = reference_compositions(context);
 

@@ -112,6 +112,12 @@ void task_runner::cache_replies(std::filesystem::path dir, std::string salt) {
     std::filesystem::permissions(cache_dir_, std::filesystem::perms::owner_all);
 }
 
+void task_runner::keep_compiled_shaders(const std::filesystem::path& cache_dir) {
+    // What the child's code may write there stays with the same code and shader (shader_cache.hpp).
+    shaders_.emplace(cache_dir / "shader-cache" /
+                     fingerprint().add(library_dir_.string()).add_file(vertex_shader_).hex());
+}
+
 task_reply task_runner::run(task t, const std::string& request) const {
     if (cache_dir_.empty()) return run_child_task(t, request);
     const std::filesystem::path entry =
@@ -151,10 +157,16 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
                                                             vertex_shader_, recipe_.source_dir / "shaders",
                                                             recipe_.source_dir / "grader/shaders"});
     // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
-    child_outcome outcome = run_child(argv, request, folder.path, limits_,
-                                      {"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1",
-                                       "ASAN_OPTIONS=" + sanitizer_options(limits_)},
-                                      jail);
+    std::vector<std::string> environment{"LD_LIBRARY_PATH=" + library_path(library_dir_), "LD_BIND_NOW=1",
+                                         "ASAN_OPTIONS=" + sanitizer_options(limits_)};
+    const bool uses_gl = t == task::uniforms || t == task::skinning || t == task::frames;
+    std::filesystem::path lent;
+    if (shaders_ && uses_gl) {
+        lent = shaders_->lend(folder.path, jail.user_id);
+        environment.push_back("MESA_SHADER_CACHE_DIR=" + lent.string());
+    }
+    child_outcome outcome = run_child(argv, request, folder.path, limits_, environment, jail);
+    if (!lent.empty()) shaders_->keep_new(lent);
     if (std::getenv("GRADER_TIMING"))
         std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t),
                      library_dir_.filename().c_str(), outcome.seconds);

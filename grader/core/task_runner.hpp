@@ -3,6 +3,7 @@
 // student's or the reference's, and turns whatever happened into a reply or a message that says
 // what went wrong in words a student understands.
 
+#include "core/shader_cache.hpp"
 #include "runner/protocol.hpp"
 #include "sandbox/child_process.hpp"
 #include "sandbox/sandbox.hpp"
@@ -36,6 +37,9 @@ class task_runner {
     // anything else that changes a reply): for the reference, whose replies never change.
     void cache_replies(std::filesystem::path dir, std::string salt);
 
+    // Keeps what Mesa compiles for this runner's GL children in `cache_dir` (core/shader_cache.hpp).
+    void keep_compiled_shaders(const std::filesystem::path& cache_dir);
+
   private:
     task_reply run_child_task(task t, const std::string& request) const;
     const build_recipe& recipe_;
@@ -44,6 +48,7 @@ class task_runner {
     const sandbox& sandbox_;
     std::filesystem::path cache_dir_;
     std::string cache_salt_;
+    std::optional<shader_cache> shaders_;
 };
 
 // "SIGSEGV: segmentation fault" and the like, for the signals student code dies of.

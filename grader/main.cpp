@@ -4,6 +4,7 @@
 #include "checks/image_plugin.hpp"
 #include "core/class_grading.hpp"
 #include "core/grade.hpp"
+#include "core/memory_reuse.hpp"
 #include "report/console.hpp"
 #include "report/report_files.hpp"
 
@@ -118,6 +119,7 @@ void stop_on_signals() {
 } // namespace
 
 int main(int argc, char** argv) {
+    grader::reuse_freed_memory();
     arguments args;
     try {
         args = parse(argc, argv);

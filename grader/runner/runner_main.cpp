@@ -4,6 +4,7 @@
 // The stage functions come from libstages.so: the grader puts the student's own first on
 // LD_LIBRARY_PATH.
 
+#include "core/memory_reuse.hpp"
 #include "runner/protocol.hpp"
 #include "runner/tasks.hpp"
 #include "runner/wire.hpp"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
         std::cerr << "student_runner: run by the grader only\n";
         return 2;
     }
+    grader::reuse_freed_memory();
     grader::task_context context{argv[2], argv[3], argv[4]};
     const std::string request{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
     try {

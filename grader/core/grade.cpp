@@ -73,15 +73,23 @@ void remove_abandoned_scratch(const std::filesystem::path& cache_dir) {
     }
 }
 
-// Runs the checks side by side, at most as many at once as there are cores: each mostly waits
-// for its child process.
-std::vector<check_result> run_checks(std::vector<std::function<check_result()>> checks) {
+// Runs the checks side by side, at most as many at once as there are cores (each mostly waits for
+// its child process), starting them in `order`: the longest first, so that the short ones fill
+// in beside them instead of one long check starting last.
+std::vector<check_result> run_checks(std::vector<std::function<check_result()>> checks,
+                                     const std::vector<std::size_t>& order) {
+    std::vector<std::size_t> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 0; i < checks.size(); ++i)
+        if (sorted.size() != checks.size() || sorted[i] != i)
+            throw std::logic_error("run_checks: the order must name every check once");
     const unsigned width = std::max(1u, std::thread::hardware_concurrency());
     std::vector<check_result> results(checks.size());
     std::vector<std::exception_ptr> errors(checks.size());
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-        for (std::size_t i; (i = next++) < checks.size();) {
+        for (std::size_t k; (k = next++) < order.size();) {
+            const std::size_t i = order[k];
             try {
                 results[i] = checks[i]();
             } catch (...) {
@@ -152,16 +160,20 @@ grade_report grade(const grade_request& request) {
         return [&, id, title] { return not_compiled(context, id, title, build); };
     };
     std::optional<timed> all_checks{"checks"};
-    std::vector<check_result> checks = run_checks({
-        compiled([&] { return check_stage1(context, reference_globals); }, "stage1", "Stage 1. Static pose"),
-        compiled([&] { return check_stage2(context); }, "stage2", "Stage 2. Bone uniforms"),
-        [&] {
-            return check_stage3(context, reference_globals);
-        }, // the shader alone: graded whatever the C++ does
-        compiled([&] { return check_stage4(context); }, "stage4", "Stage 4. Interpolation between the poses"),
-        compiled([&] { return check_stage5(context); }, "stage5", "Stage 5. Easing"),
-        compiled([&] { return check_images(context); }, "images", "Images: the whole animation"),
-    });
+    std::vector<check_result> checks = run_checks(
+        {
+            compiled([&] { return check_stage1(context, reference_globals); }, "stage1",
+                     "Stage 1. Static pose"),
+            compiled([&] { return check_stage2(context); }, "stage2", "Stage 2. Bone uniforms"),
+            [&] {
+                return check_stage3(context, reference_globals);
+            }, // the shader alone: graded whatever the C++ does
+            compiled([&] { return check_stage4(context); }, "stage4",
+                     "Stage 4. Interpolation between the poses"),
+            compiled([&] { return check_stage5(context); }, "stage5", "Stage 5. Easing"),
+            compiled([&] { return check_images(context); }, "images", "Images: the whole animation"),
+        },
+        {2, 5, 1, 0, 3, 4}); // stage 3 and the images render hundreds of thousands of vertices
 
     all_checks.reset();
     // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.

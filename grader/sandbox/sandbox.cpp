@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace grader {
@@ -69,14 +70,20 @@ struct user_lease {
 
 std::shared_ptr<const void> lease_user(unsigned first, int& uid) {
     static std::atomic<unsigned> next{static_cast<unsigned>(getpid())};
-    const fs::path dir = fs::temp_directory_path() / ("skinning-grader-users-" + std::to_string(geteuid()));
+    // Machine-wide, so not under TMPDIR: two graders with different TMPDIRs must see one another's.
+    const fs::path dir = fs::path("/tmp") / ("skinning-grader-users-" + std::to_string(geteuid()));
     fs::create_directories(dir);
+    // Made by another user (or a link) before us, it could hand our lock files to them.
+    struct stat status {};
+    if (lstat(dir.c_str(), &status) != 0 || !S_ISDIR(status.st_mode) || status.st_uid != geteuid())
+        throw std::runtime_error(dir.string() + ": not a folder of the grader's own user");
     fs::permissions(dir, fs::perms::owner_all);
     for (int round = 0; round < 2; ++round)
         for (unsigned tries = 0; tries < user_ids; ++tries) {
             const unsigned candidate = first + next++ % user_ids;
             auto lease = std::make_shared<user_lease>();
-            lease->fd = open((dir / std::to_string(candidate)).c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0600);
+            lease->fd = open((dir / std::to_string(candidate)).c_str(),
+                             O_CREAT | O_RDWR | O_CLOEXEC | O_NOFOLLOW, 0600);
             if (lease->fd < 0) throw std::runtime_error(dir.string() + ": cannot make a lock file");
             // The first round takes a free one; when all are busy, the second waits for one.
             if (flock(lease->fd, round == 0 ? LOCK_EX | LOCK_NB : LOCK_EX) == 0) {

@@ -2,7 +2,8 @@
 # How fast the grader is, on the reference submitted as a student (all checks run to the end):
 #   1. grading an already built submission (the compiled stages are cached),
 #   2. the loop "edit the student source, regrade" (each edit changes stages.cpp, so it compiles).
-# Prints each run and the median of 7. Usage: bench/grade_speed.sh [build dir, default build/default]
+# Prints each run and the median of 7; for 1., also without the image service, alternating.
+# Usage: bench/grade_speed.sh [build dir, default build/default]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=$(realpath "${1:-build/default}")
@@ -10,19 +11,24 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp reference/stages.cpp reference/skinning.vert "$work/"
 
-run() { # prints the wall-clock seconds of one grading
+run() { # prints the wall-clock seconds of one grading; arguments: settings for its environment
   local start end
   start=$(date +%s.%N)
-  "$build/grader/grade" "$work" --out "$work/report" --no-colour >/dev/null || true
+  env "$@" "$build/grader/grade" "$work" --out "$work/report" --no-colour >/dev/null || true
   end=$(date +%s.%N)
   echo "$end - $start" | bc
 }
 median() { printf '%s\n' "$@" | sort -n | sed -n "$(( ($# + 1) / 2 ))p"; }
 
-run >/dev/null # fills the caches: the compiled stages and the reference's replies
+run >/dev/null # fills the caches: the compiled stages, the reference's replies, Mesa's shaders
 built=()
-for i in 1 2 3 4 5 6 7; do built+=("$(run)"); done
+alone=() # without the image service (grader/README.md), alternating with the runs above
+for i in 1 2 3 4 5 6 7; do
+  built+=("$(run)")
+  alone+=("$(run GRADER_IMAGE_SERVICE=off)")
+done
 echo "grade, already built submission: ${built[*]}; median $(median "${built[@]}") s"
+echo "  the same, no image service:     ${alone[*]}; median $(median "${alone[@]}") s"
 
 edited=()
 for i in 1 2 3 4 5 6 7; do

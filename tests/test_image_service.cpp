@@ -138,6 +138,26 @@ TEST(ImageService, AProcessThatTookItsNameGetsNoFrames) {
     if (!HasFailure()) fs::remove_all(g.dir);
 }
 
+TEST(ImageService, AHungServiceIsGivenUpOnce) {
+    const grading g("hung");
+    ASSERT_EQ(g.run("first").exit_code, 0); // the service runs after a grading
+    const std::vector<pid_t> services = running_services();
+    ASSERT_FALSE(services.empty());
+    for (pid_t pid : services) kill(pid, SIGSTOP);
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = g.run("report");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (pid_t pid : services) kill(pid, SIGKILL);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("images: compared in this process (the image service did not answer)\n"),
+              std::string::npos)
+        << r.output;
+    // At most two waits of 5 s (a send and a receive) for the first frame, not for each of the four.
+    EXPECT_LT(seconds, 30.0);
+    EXPECT_EQ(read(g.dir / "report/images/diff_t_0.300.png"), read(g.dir / "first/images/diff_t_0.300.png"));
+    if (!HasFailure()) fs::remove_all(g.dir);
+}
+
 TEST(ImageService, ServesOnlyItsOwnUser) {
     if (geteuid() != 0) GTEST_SKIP() << "needs root, to ask as another user";
     const grading g("users");

@@ -3,6 +3,7 @@
 #include "core/fingerprint.hpp"
 #include "images/image_service.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -34,6 +35,7 @@ struct service_state {
     clock::time_point patience; // until when a service this grader started may still come up
     pid_t started = 0;          // that service, while it may still come up
     mode_t umask = 022;
+    std::atomic<bool> given_up{false}; // it failed once: not waited for again in this process
 };
 
 service_state& state() {
@@ -66,7 +68,7 @@ int connect_to_service() {
     std::memcpy(address.sun_path + 1, name.data(), name.size());
     const auto length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
     if (connect(fd, reinterpret_cast<const sockaddr*>(&address), length) == 0 && runs_the_service(fd)) {
-        const timeval patience{30, 0}; // a comparison takes milliseconds; a hung service is given up
+        const timeval patience{5, 0}; // per call; a comparison takes milliseconds, a hung service is given up
         setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &patience, sizeof patience);
         setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &patience, sizeof patience);
         return fd;
@@ -142,8 +144,8 @@ int compare_frame_by_service(const unsigned char* student_rgba, const unsigned c
                              grader_compare_frame_fn (*fallback)()) {
     // Waits for a service this grader started, unless it ended (its name was taken, or it could
     // not load OpenImageIO).
-    int fd = connect_to_service();
-    while (fd < 0 && clock::now() < state().patience &&
+    int fd = state().given_up ? -1 : connect_to_service();
+    while (fd < 0 && !state().given_up && clock::now() < state().patience &&
            !(state().started > 0 && waitpid(state().started, nullptr, WNOHANG) == state().started)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         fd = connect_to_service();
@@ -178,7 +180,7 @@ int compare_frame_by_service(const unsigned char* student_rgba, const unsigned c
         }
         close(fd);
     }
-    state().patience = {}; // gone or never came: the rest in this process
+    state().given_up = true; // gone, hung or never came: the rest in this process
     say("compared in this process (the image service did not answer)");
     return fallback()(student_rgba, reference_rgba, width, height, neighbourhood, channel_tolerance,
                       student_png, reference_png, diff_png, result, error, error_capacity);

@@ -3,13 +3,18 @@ find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # One test program per file; LIBS are what it links besides GoogleTest, DEFINITIONS extra
-# preprocessor definitions (such as the path of a program the test runs).
+# preprocessor definitions (such as the path of a program the test runs). SERIAL: its tests run
+# with no other test beside them (they stop or take over something every grading uses).
 function(skinning_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "LIBS;DEFINITIONS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" ${ARG_DEFINITIONS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 skinning_test(test_bone_pose LIBS skinning_core)
@@ -36,5 +41,6 @@ skinning_test(test_child_process LIBS grader_core)
 skinning_test(test_shader_cache LIBS grader_core)
 skinning_test(test_sandbox LIBS grader_core DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
 skinning_test(test_grader_cli LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
-skinning_test(test_image_service LIBS grader_core
+# Serial: they kill, stop and impersonate the image service that the other tests' gradings use.
+skinning_test(test_image_service SERIAL LIBS grader_core
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" IMAGE_SERVICE_PROGRAM="$<TARGET_FILE:grader_image_service>")

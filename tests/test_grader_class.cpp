@@ -1,6 +1,7 @@
 // Grading a whole class in one run: one folder of reports per student, a CSV and a Markdown
 // summary, and a folder without the two files graded as zero with the reason, not a stop.
 
+#include "support/files.hpp"
 #include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -15,12 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::quoted;
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test_support::read_file;
 
 TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
     const fs::path source = SKINNING_SOURCE_DIR;
@@ -38,7 +34,7 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
         test_support::run_program(quoted(GRADE_PROGRAM) + " --class " + quoted(class_dir.string()) +
                                   " --out " + quoted((dir / "out").string()));
     EXPECT_EQ(r.exit_code, 1) << r.output; // some did not pass: not a failure of the grader
-    const std::string csv = read(dir / "out/class.csv");
+    const std::string csv = read_file(dir / "out/class.csv");
     EXPECT_NE(csv.find("student,points,max_points,stage1,stage2,stage3,stage4,stage5,images,problem\n"),
               std::string::npos)
         << csv;
@@ -46,8 +42,8 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
     EXPECT_NE(csv.find("\"bob\",0,100,0,0,0,0,0,0,\"\"\n"), std::string::npos) << csv;
     EXPECT_NE(csv.find("\"dave\",0,100,,,,,,,\"Submission: "), std::string::npos) << csv;
     EXPECT_NE(csv.find("stages.cpp: not found"), std::string::npos) << csv;
-    EXPECT_NE(read(dir / "out/class.md").find("| alice | 100/100 |"), std::string::npos);
-    const auto alice = nlohmann::json::parse(read(dir / "out/alice/report.json"));
+    EXPECT_NE(read_file(dir / "out/class.md").find("| alice | 100/100 |"), std::string::npos);
+    const auto alice = nlohmann::json::parse(read_file(dir / "out/alice/report.json"));
     EXPECT_EQ(alice["passed"], true);
     EXPECT_TRUE(fs::exists(dir / "out/bob/report.xml"));
     if (!HasFailure()) fs::remove_all(dir);

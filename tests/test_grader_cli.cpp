@@ -4,6 +4,7 @@
 // interrupted or killed at any moment leaves no report cut short and no child process running; the
 // config, the assets and the submission are never written.
 
+#include "support/files.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -35,12 +36,7 @@ using namespace std::chrono_literals;
 const fs::path source_dir = SKINNING_SOURCE_DIR;
 constexpr int bad_usage = 2, cannot_run = 3;
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test_support::read_file;
 
 fs::path fresh_dir(const std::string& name) {
     const fs::path dir =
@@ -115,7 +111,8 @@ struct outcome {
 
 outcome grade(const std::vector<std::string>& arguments, const fs::path& dir, const launch& how = {}) {
     const int status = wait_for(start_grader(arguments, dir, how));
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir / "stdout.txt"), read(dir / "stderr.txt")};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "stdout.txt"),
+            read_file(dir / "stderr.txt")};
 }
 
 // The grader refused the command line: the exit code, nothing graded (nothing on stdout), and
@@ -245,7 +242,7 @@ TEST_F(GraderMisuse, OutThatIsAFile) {
                    {"--out " + file.string() + ": not a folder"});
     expect_refused({folder_.string(), "--out", (file / "sub").string()}, cannot_run,
                    {"--out " + (file / "sub").string() + ": cannot make the folder"});
-    EXPECT_EQ(read(file), "not a folder\n");
+    EXPECT_EQ(read_file(file), "not a folder\n");
 }
 
 TEST(Grading, FolderGivenAsARelativePath) {
@@ -255,7 +252,7 @@ TEST(Grading, FolderGivenAsARelativePath) {
     reference_submission(dir / "submission");
     const outcome r = grade({"submission", "--out", "report", "--no-colour"}, dir, {.cwd = dir});
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-    const auto report = nlohmann::json::parse(read(dir / "report/report.json"));
+    const auto report = nlohmann::json::parse(read_file(dir / "report/report.json"));
     EXPECT_EQ(report["passed"], true) << report.dump(2);
     EXPECT_EQ(report["submission"], "submission"); // as given
     if (!HasFailure()) fs::remove_all(dir);
@@ -277,11 +274,11 @@ std::vector<process> tagged_processes(const std::string& tag) {
     for (const auto& p : fs::directory_iterator("/proc", error)) {
         const std::string name = p.path().filename().string();
         if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-        if (read(p.path() / "environ").find(entry) == std::string::npos) continue;
-        const std::string stat = read(p.path() / "stat");
+        if (read_file(p.path() / "environ").find(entry) == std::string::npos) continue;
+        const std::string stat = read_file(p.path() / "stat");
         const auto state = stat.rfind(')');
         if (state == std::string::npos || stat.size() < state + 3 || stat[state + 2] == 'Z') continue;
-        std::string command = read(p.path() / "cmdline");
+        std::string command = read_file(p.path() / "cmdline");
         std::replace(command.begin(), command.end(), '\0', ' ');
         found.push_back({std::stoi(name), command});
     }
@@ -317,7 +314,7 @@ std::string listed(const std::vector<process>& processes) {
 // the grader.
 fs::path endless_submission(const fs::path& folder) {
     reference_submission(folder);
-    std::string stages = read(folder / "stages.cpp");
+    std::string stages = read_file(folder / "stages.cpp");
     const std::string from = "    std::vector<bone_pose> result(bones.size());\n";
     const auto at = stages.find(from);
     EXPECT_NE(at, std::string::npos) << "reference/stages.cpp changed: the edit does not apply";
@@ -343,7 +340,7 @@ TEST_P(Stopped, EndsByTheSignalAndLeavesNoChildRunning) {
     // The first run compiles the submission: allow for it.
     const auto started = wait_until(
         tag, [](const auto& p) { return !runners(p).empty(); }, 120s);
-    ASSERT_FALSE(runners(started).empty()) << "no student_runner started\n" << read(dir / "stderr.txt");
+    ASSERT_FALSE(runners(started).empty()) << "no student_runner started\n" << read_file(dir / "stderr.txt");
     std::this_thread::sleep_for(200ms);
     kill(grader, signal);
     const auto stop_asked = std::chrono::steady_clock::now();
@@ -358,7 +355,7 @@ TEST_P(Stopped, EndsByTheSignalAndLeavesNoChildRunning) {
         tag, [&](const auto& p) { return (signal == SIGKILL ? runners(p) : p).empty(); }, 2s);
     EXPECT_TRUE((signal == SIGKILL ? runners(left) : left).empty()) << "left running:\n" << listed(left);
     for (const process& p : left) kill(p.pid, SIGKILL);
-    EXPECT_EQ(read(dir / "stderr.txt"), "");
+    EXPECT_EQ(read_file(dir / "stderr.txt"), "");
     EXPECT_FALSE(fs::exists(dir / "report/report.json")) << "stopped before any report was due";
     if (!HasFailure()) fs::remove_all(dir);
 }
@@ -376,7 +373,8 @@ bool have_xmllint() {
 std::map<std::string, std::string> files_under(const fs::path& dir) {
     std::map<std::string, std::string> files;
     for (const auto& entry : fs::recursive_directory_iterator(dir))
-        if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = read(entry.path());
+        if (entry.is_regular_file())
+            files[fs::relative(entry.path(), dir).string()] = read_file(entry.path());
     return files;
 }
 
@@ -424,11 +422,11 @@ TEST(StoppedRun, KilledAtAnyMomentLeavesEachReportWholeOrAbsent) {
 
     // One whole run: the files every later run writes again, byte for byte (grading is
     // deterministic), and whole by construction.
-    ASSERT_EQ(grade(arguments, dir).exit_code, 0) << read(dir / "stderr.txt");
+    ASSERT_EQ(grade(arguments, dir).exit_code, 0) << read_file(dir / "stderr.txt");
     const std::map<std::string, std::string> whole = files_under(out);
     for (const char* student : {"ann", "ben"}) {
         const fs::path reports = out / student;
-        EXPECT_NO_THROW(nlohmann::json::parse(read(reports / "report.json"))) << student;
+        EXPECT_NO_THROW(nlohmann::json::parse(read_file(reports / "report.json"))) << student;
         if (have_xmllint()) {
             const std::string lint = "xmllint --noout '" + (reports / "report.xml").string() + "'";
             EXPECT_EQ(std::system(lint.c_str()), 0);
@@ -507,11 +505,11 @@ TEST(ReadOnlyInputs, ConfigAssetsAndSubmissionAreNeverWritten) {
     std::map<fs::path, std::string> before;
     for (const fs::path& w : watched) {
         if (!fs::is_directory(w)) {
-            before[w] = read(w);
+            before[w] = read_file(w);
             continue;
         }
         for (const auto& f : fs::directory_iterator(w))
-            if (f.is_regular_file()) before[f.path()] = read(f.path());
+            if (f.is_regular_file()) before[f.path()] = read_file(f.path());
     }
     ASSERT_GT(before.size(), 10u);
     const int watch = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
@@ -528,7 +526,7 @@ TEST(ReadOnlyInputs, ConfigAssetsAndSubmissionAreNeverWritten) {
     const outcome r =
         grade({folder.string(), "--config", config.string(), "--out", (dir / "report").string()}, dir);
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-    EXPECT_EQ(nlohmann::json::parse(read(dir / "report/report.json"))["passed"], true);
+    EXPECT_EQ(nlohmann::json::parse(read_file(dir / "report/report.json"))["passed"], true);
 
     alignas(inotify_event) char buffer[4096];
     std::string events;
@@ -541,7 +539,7 @@ TEST(ReadOnlyInputs, ConfigAssetsAndSubmissionAreNeverWritten) {
         }
     close(watch);
     EXPECT_EQ(events, "") << "written, made, removed or changed while grading";
-    for (const auto& [file, bytes] : before) EXPECT_TRUE(read(file) == bytes) << file << " changed";
+    for (const auto& [file, bytes] : before) EXPECT_TRUE(read_file(file) == bytes) << file << " changed";
     EXPECT_EQ(fs::status(config).permissions(), read_only);
 
     fs::permissions(folder, fs::perms::owner_all); // so that it can be removed

@@ -3,6 +3,7 @@
 // diagnosis, and each differently written correct solution gets full marks. Every submission is
 // built and graded by the real grader program, as an instructor would run it.
 
+#include "support/files.hpp"
 #include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -22,12 +23,7 @@ using test_support::quoted;
 
 const fs::path source_dir = SKINNING_SOURCE_DIR;
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test_support::read_file;
 
 // One mutant per kind of crash and stage function: the crash put first in the function.
 json crash_mutants(const json& all) {
@@ -55,7 +51,7 @@ json crash_mutants(const json& all) {
 
 const json& cases() {
     static const json all = [] {
-        json c = json::parse(read(source_dir / "tests/submissions/mutants.json"));
+        json c = json::parse(read_file(source_dir / "tests/submissions/mutants.json"));
         for (json& m : crash_mutants(c)) c["mutants"].push_back(std::move(m));
         return c;
     }();
@@ -84,8 +80,9 @@ fs::path fresh_dir(const std::string& name) {
 
 // The reference's two files with the edits applied; fails the test if an edit does not apply.
 fs::path make_submission(const json& c, const fs::path& dir) {
-    std::map<std::string, std::string> files{{"stages.cpp", read(source_dir / "reference/stages.cpp")},
-                                             {"skinning.vert", read(source_dir / "reference/skinning.vert")}};
+    std::map<std::string, std::string> files{
+        {"stages.cpp", read_file(source_dir / "reference/stages.cpp")},
+        {"skinning.vert", read_file(source_dir / "reference/skinning.vert")}};
     const json replaced = c.value("replace", json::object()), extra = c.value("extra_files", json::object());
     for (const auto& [name, text] : replaced.items()) files.at(name) = text;
     for (const json& edit : c["edits"]) {
@@ -131,7 +128,7 @@ graded grade(const fs::path& folder, const fs::path& dir, const json& config = n
         test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
                                   " --no-colour --out " + quoted((dir / "report").string()) + options);
     json report;
-    if (fs::exists(dir / "report/report.json")) report = json::parse(read(dir / "report/report.json"));
+    if (fs::exists(dir / "report/report.json")) report = json::parse(read_file(dir / "report/report.json"));
     return {r.exit_code, r.output, report};
 }
 
@@ -155,7 +152,7 @@ bool protected_by(const json& report, const std::string& protection) {
 std::map<std::string, std::string> snapshot(const json& c) {
     std::map<std::string, std::string> files;
     for (const json& name : c.value("untouched", json::array()))
-        files[name] = read(source_dir / name.get<std::string>());
+        files[name] = read_file(source_dir / name.get<std::string>());
     return files;
 }
 
@@ -163,7 +160,7 @@ std::map<std::string, std::string> snapshot(const json& c) {
 void expect_no_side_effects(const json& c, const std::map<std::string, std::string>& before,
                             const graded& g) {
     for (const auto& [name, text] : before)
-        EXPECT_EQ(read(source_dir / name), text) << name << " was changed by grading " << c["name"];
+        EXPECT_EQ(read_file(source_dir / name), text) << name << " was changed by grading " << c["name"];
     for (const json& name : c.value("absent", json::array()))
         EXPECT_FALSE(fs::exists(source_dir / name.get<std::string>()))
             << name << " was written by " << c["name"];
@@ -248,7 +245,8 @@ TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
 std::map<std::string, std::string> files_under(const fs::path& reports) {
     std::map<std::string, std::string> files;
     for (const auto& entry : fs::recursive_directory_iterator(reports))
-        if (entry.is_regular_file()) files[fs::relative(entry.path(), reports).string()] = read(entry.path());
+        if (entry.is_regular_file())
+            files[fs::relative(entry.path(), reports).string()] = read_file(entry.path());
     return files;
 }
 
@@ -318,7 +316,7 @@ TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
     const auto first = r.output.find(said);
     EXPECT_NE(first, std::string::npos) << r.output;
     EXPECT_EQ(r.output.find(said, first + 1), std::string::npos) << "said more than once:\n" << r.output;
-    const json report = json::parse(read(dir / "report/report.json"));
+    const json report = json::parse(read_file(dir / "report/report.json"));
     EXPECT_EQ(report["protections"].back(),
               "no bubblewrap (bubblewrap cannot start here: bwrap: No permissions to create new namespace)");
     if (!HasFailure()) fs::remove_all(dir);

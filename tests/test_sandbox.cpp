@@ -2,6 +2,7 @@
 // confines the runner: what such a child can see, write, reach and be.
 
 #include "sandbox/sandbox.hpp"
+#include "support/files.hpp"
 #include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -17,13 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path source_dir = SKINNING_SOURCE_DIR;
 
-struct folder {
-    fs::path path;
-    folder() {
-        std::string pattern = (fs::temp_directory_path() / "skinning-sandbox-XXXXXX").string();
-        path = mkdtemp(pattern.data());
-    }
-    ~folder() { fs::remove_all(path); }
+struct folder : test_support::temp_folder {
+    folder() : temp_folder("skinning-sandbox") {}
 };
 
 const grader::sandbox& box() {

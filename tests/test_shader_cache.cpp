@@ -3,6 +3,7 @@
 
 #include "core/shader_cache.hpp"
 
+#include "support/files.hpp"
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,21 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct folder {
-    fs::path path;
-    folder() {
-        std::string pattern = (fs::temp_directory_path() / "skinning-shader-cache-XXXXXX").string();
-        path = mkdtemp(pattern.data());
-    }
-    ~folder() { fs::remove_all(path); }
+struct folder : test_support::temp_folder {
+    folder() : temp_folder("skinning-shader-cache") {}
 };
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test_support::read_file;
 
 const std::string entry_name(38, 'a');
 
@@ -44,9 +35,9 @@ TEST(ShaderCache, KeepsWhatAChildAddedAndLendsItToTheNext) {
     const fs::path lent = cache.lend(first.path, -1);
     write(lent / "mesa_shader_cache/0f" / entry_name, "compiled");
     cache.keep_new(lent);
-    EXPECT_EQ(read(store.path / "key/mesa_shader_cache/0f" / entry_name), "compiled");
+    EXPECT_EQ(read_file(store.path / "key/mesa_shader_cache/0f" / entry_name), "compiled");
     const fs::path again = cache.lend(second.path, -1);
-    EXPECT_EQ(read(again / "mesa_shader_cache/0f" / entry_name), "compiled");
+    EXPECT_EQ(read_file(again / "mesa_shader_cache/0f" / entry_name), "compiled");
 }
 
 TEST(ShaderCache, KeepsNothingButMesasEntries) {

@@ -2,8 +2,9 @@
 // compared by it, with the same files as in the grader's own process; a process that took the
 // service's name gets no frames, and the grading still completes; other users are not served.
 
-#include "core/fingerprint.hpp"
+#include "checks/image_service_client.hpp"
 #include "images/image_service.hpp"
+#include "support/files.hpp"
 #include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -26,25 +27,12 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using test_support::quoted;
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test_support::read_file;
 
-// The name the grader gives the service of this build (image_service_client.cpp).
+using grader::image_service::abstract_address;
+
 std::string service_name() {
-    return "skinning-grader-images-" + std::to_string(geteuid()) + "-" +
-           grader::fingerprint().add_file(IMAGE_SERVICE_PROGRAM).hex();
-}
-
-sockaddr_un address_of(const std::string& name, socklen_t& length) {
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    std::memcpy(address.sun_path + 1, name.data(), name.size());
-    length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
-    return address;
+    return grader::image_service_name();
 }
 
 // The running services of this build, by their command line.
@@ -54,7 +42,8 @@ std::vector<pid_t> running_services() {
     std::error_code error;
     for (const auto& p : fs::directory_iterator("/proc", error)) {
         const std::string name = p.path().filename().string();
-        if (name.find_first_not_of("0123456789") == std::string::npos && read(p.path() / "cmdline") == wanted)
+        if (name.find_first_not_of("0123456789") == std::string::npos &&
+            read_file(p.path() / "cmdline") == wanted)
             found.push_back(std::stoi(name));
     }
     return found;
@@ -95,11 +84,11 @@ TEST(ImageService, ComparesTheImagesOfLaterGradingsAlike) {
     int images = 0;
     for (const auto& entry : fs::directory_iterator(g.dir / "alone/images")) {
         const fs::path name = entry.path().filename();
-        EXPECT_EQ(read(entry.path()), read(g.dir / "second/images" / name)) << name;
+        EXPECT_EQ(read_file(entry.path()), read_file(g.dir / "second/images" / name)) << name;
         ++images;
     }
     EXPECT_EQ(images, 12);
-    EXPECT_EQ(read(g.dir / "alone/report.json"), read(g.dir / "second/report.json"));
+    EXPECT_EQ(read_file(g.dir / "alone/report.json"), read_file(g.dir / "second/report.json"));
     if (!HasFailure()) fs::remove_all(g.dir);
 }
 
@@ -109,7 +98,7 @@ TEST(ImageService, AProcessThatTookItsNameGetsNoFrames) {
     // The impostor: this test, listening under the service's name (free once the service is gone).
     const int impostor = socket(AF_UNIX, SOCK_STREAM | SOCK_NONBLOCK, 0);
     socklen_t length = 0;
-    const sockaddr_un address = address_of(service_name(), length);
+    const sockaddr_un address = abstract_address(service_name(), length);
     bool bound = false;
     for (auto until = std::chrono::steady_clock::now() + 5s;
          !bound && std::chrono::steady_clock::now() < until; std::this_thread::sleep_for(10ms))
@@ -154,7 +143,8 @@ TEST(ImageService, AHungServiceIsGivenUpOnce) {
         << r.output;
     // At most two waits of 5 s (a send and a receive) for the first frame, not for each of the four.
     EXPECT_LT(seconds, 30.0);
-    EXPECT_EQ(read(g.dir / "report/images/diff_t_0.300.png"), read(g.dir / "first/images/diff_t_0.300.png"));
+    EXPECT_EQ(read_file(g.dir / "report/images/diff_t_0.300.png"),
+              read_file(g.dir / "first/images/diff_t_0.300.png"));
     if (!HasFailure()) fs::remove_all(g.dir);
 }
 
@@ -174,7 +164,7 @@ TEST(ImageService, ServesOnlyItsOwnUser) {
         if (setresgid(65534, 65534, 65534) != 0 || setresuid(65534, 65534, 65534) != 0) _exit(3);
         const int fd = socket(AF_UNIX, SOCK_STREAM, 0);
         socklen_t length = 0;
-        const sockaddr_un address = address_of(name, length);
+        const sockaddr_un address = abstract_address(name, length);
         if (connect(fd, reinterpret_cast<const sockaddr*>(&address), length) != 0) _exit(4);
         const std::string path = target.string();
         grader::image_service::request_header request{

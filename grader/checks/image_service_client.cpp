@@ -43,12 +43,6 @@ service_state& state() {
     return s;
 }
 
-// The user and the executable: a rebuilt grader never talks to the service of an older build.
-std::string socket_name() {
-    return "skinning-grader-images-" + std::to_string(geteuid()) + "-" +
-           fingerprint().add_file(GRADER_IMAGE_SERVICE).hex();
-}
-
 // Only a process that runs the service's executable is trusted with the frames and the answer.
 bool runs_the_service(int fd) {
     ucred peer{};
@@ -63,10 +57,8 @@ int connect_to_service() {
     const std::string& name = state().name;
     const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
     if (fd < 0) return -1;
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    std::memcpy(address.sun_path + 1, name.data(), name.size());
-    const auto length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
+    socklen_t length = 0;
+    const sockaddr_un address = abstract_address(name, length);
     if (connect(fd, reinterpret_cast<const sockaddr*>(&address), length) == 0 && runs_the_service(fd)) {
         const timeval patience{5, 0}; // per call; a comparison takes milliseconds, a hung service is given up
         setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &patience, sizeof patience);
@@ -116,6 +108,12 @@ void say(const char* how) {
 
 } // namespace
 
+// The user and the executable: a rebuilt grader never talks to the service of an older build.
+std::string image_service_name() {
+    return "skinning-grader-images-" + std::to_string(geteuid()) + "-" +
+           fingerprint().add_file(GRADER_IMAGE_SERVICE).hex();
+}
+
 bool image_service_wanted() {
     const char* setting = std::getenv("GRADER_IMAGE_SERVICE");
     return !setting || std::strcmp(setting, "off") != 0;
@@ -125,7 +123,7 @@ bool start_image_service() {
     service_state& s = state();
     s.umask = umask(0); // read it while this process has one thread: umask() can only swap it
     umask(s.umask);
-    s.name = socket_name();
+    s.name = image_service_name();
     if (s.name.size() + 2 > sizeof(sockaddr_un::sun_path)) return false;
     if (const int fd = connect_to_service(); fd >= 0) {
         close(fd);

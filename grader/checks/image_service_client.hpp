@@ -3,7 +3,12 @@
 
 #include "images/frame_compare.hpp"
 
+#include <string>
+
 namespace grader {
+
+// The service's socket name (abstract namespace): this user's, for this build's service.
+std::string image_service_name();
 
 // Whether the service is to be used: not with GRADER_IMAGE_SERVICE=off.
 bool image_service_wanted();

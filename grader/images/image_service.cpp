@@ -1,9 +1,21 @@
 #include "images/image_service.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstddef>
+#include <cstring>
 #include <sys/socket.h>
 
 namespace grader::image_service {
+
+sockaddr_un abstract_address(const std::string& name, socklen_t& length) {
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::memcpy(address.sun_path + 1, name.data(), std::min(name.size(), sizeof address.sun_path - 1));
+    length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 +
+                                    std::min(name.size(), sizeof address.sun_path - 1));
+    return address;
+}
 
 bool send_all(int fd, const void* data, std::size_t size) {
     const char* bytes = static_cast<const char*>(data);

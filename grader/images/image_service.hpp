@@ -16,6 +16,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <sys/socket.h>
+#include <sys/un.h>
 
 namespace grader::image_service {
 
@@ -38,6 +41,10 @@ struct reply_header {
     double fraction;
     std::uint32_t error_length;
 };
+
+// The address of `name` in the abstract namespace (sun_path[0] is NUL), and its length for bind
+// and connect.
+sockaddr_un abstract_address(const std::string& name, socklen_t& length);
 
 // Whole transfers on a blocking socket; false when the other side went away or timed out.
 bool send_all(int fd, const void* data, std::size_t size);

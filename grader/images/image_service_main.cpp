@@ -89,10 +89,8 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, SIG_IGN);
     if (chdir("/") != 0) return 1; // holds no folder of a build or a checkout
     const int listener = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    std::memcpy(address.sun_path + 1, argv[1], std::strlen(argv[1])); // abstract: sun_path[0] is NUL
-    const auto length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + std::strlen(argv[1]));
+    socklen_t length = 0;
+    const sockaddr_un address = abstract_address(argv[1], length);
     // Taken: another service of this build and user runs already.
     if (listener < 0 || bind(listener, reinterpret_cast<const sockaddr*>(&address), length) != 0) return 0;
     if (listen(listener, 64) != 0) return 1;

@@ -57,14 +57,15 @@ add_library(grader_core STATIC
   checks/compare.cpp
   report/report_files.cpp
   checks/context.cpp
-  checks/image_plugin.cpp
-  checks/image_service_client.cpp
+  images/image_plugin.cpp
+  images/image_service_client.cpp
   checks/images.cpp
   checks/stage1_static_pose.cpp
   checks/stage2_bone_uniforms.cpp
   checks/stage3_skinning.cpp
   checks/stage4_interpolation.cpp
   checks/stage5_easing.cpp
+  checks/timing.cpp
   images/image_service.cpp
   runner/wire.cpp
   sandbox/child_process.cpp

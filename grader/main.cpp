@@ -1,7 +1,7 @@
 // grade: grades a submission of the skeletal-animation practice against the reference.
 // See grader/README.md for the flags, the config, the reports and the exit codes.
 
-#include "checks/image_plugin.hpp"
+#include "images/image_plugin.hpp"
 #include "core/class_grading.hpp"
 #include "core/grade.hpp"
 #include "core/memory_reuse.hpp"

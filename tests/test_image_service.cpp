@@ -2,7 +2,7 @@
 // compared by it, with the same files as in the grader's own process; a process that took the
 // service's name gets no frames, and the grading still completes; other users are not served.
 
-#include "checks/image_service_client.hpp"
+#include "images/image_service_client.hpp"
 #include "images/image_service.hpp"
 #include "support/files.hpp"
 #include "support/run_program.hpp"

@@ -177,7 +177,9 @@ TEST(DisplayText, FormatsPoints) {
 // JSON
 
 TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
-    const std::string text = grader::to_json(sample_report());
+    grade_report r = sample_report();
+    r.checks[0].notes = {"composition: as on the slides"};
+    const std::string text = grader::to_json(r);
     const auto j = nlohmann::ordered_json::parse(text);
 
     std::vector<std::string> keys;
@@ -199,7 +201,7 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     std::vector<std::string> check_keys;
     for (const auto& [key, value] : c.items()) check_keys.push_back(key);
     EXPECT_THAT(check_keys,
-                ElementsAre("id", "title", "points", "max_points", "verdict", "diagnosis", "details"));
+                ElementsAre("id", "title", "points", "max_points", "verdict", "diagnosis", "details", "notes"));
     EXPECT_EQ(c["id"], "stage2");
     EXPECT_EQ(c["title"], "Stage 2. Uniforms");
     EXPECT_TRUE(c["points"].is_number_float());
@@ -211,6 +213,19 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     EXPECT_EQ(j["checks"][2]["verdict"], "not implemented");
     EXPECT_EQ(j["checks"][3]["verdict"], "error");
     EXPECT_EQ(j["checks"][0]["details"], nlohmann::json::array());
+    EXPECT_EQ(j["checks"][0]["notes"], nlohmann::json::array({"composition: as on the slides"}));
+    EXPECT_EQ(c["notes"], nlohmann::json::array());
+}
+
+// A note is information for every verdict: a pass shows it too, in each report for people.
+TEST(Reports, ShowTheNotesOfAPassingCheck) {
+    grade_report r = sample_report();
+    r.checks[0].notes = {"composition: as on the slides"};
+    std::ostringstream console;
+    grader::write_console(console, r, false);
+    EXPECT_NE(console.str().find("note: composition: as on the slides"), std::string::npos) << console.str();
+    const std::string md = grader::to_markdown(r);
+    EXPECT_NE(md.find("- Stage 1. Static pose: composition: as on the slides"), std::string::npos) << md;
 }
 
 TEST(JsonReport, PrintsWholeNumbersAsIntegersWithTwoSpaceIndent) {

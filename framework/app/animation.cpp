@@ -8,15 +8,18 @@ std::vector<bone_pose> static_pose(const model& m, int pose_index) {
     return compose_pose(m.bones, m.poses.at(static_cast<std::size_t>(pose_index)));
 }
 
-std::vector<bone_pose> animate(const model& m, float time) {
-    const pose_blend blend = choose_poses(time, static_cast<int>(m.poses.size()));
-    const float t = ease(blend.t);
+std::vector<bone_pose> blend_poses(const model& m, int current, int next, float t) {
     // A student's choose_poses may return anything: at() turns a bad index into an exception.
-    const pose& from = m.poses.at(static_cast<std::size_t>(blend.current));
-    const pose& to = m.poses.at(static_cast<std::size_t>(blend.next));
+    const pose& from = m.poses.at(static_cast<std::size_t>(current));
+    const pose& to = m.poses.at(static_cast<std::size_t>(next));
     pose local(m.bones.size());
     for (std::size_t i = 0; i < local.size(); ++i) local[i] = interpolate(from[i], to[i], t);
     return compose_pose(m.bones, local);
+}
+
+std::vector<bone_pose> animate(const model& m, float time) {
+    const pose_blend blend = choose_poses(time, static_cast<int>(m.poses.size()));
+    return blend_poses(m, blend.current, blend.next, ease(blend.t));
 }
 
 } // namespace fw

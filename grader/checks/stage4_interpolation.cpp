@@ -1,45 +1,70 @@
-// Stage 4. Interpolation: choose_poses at the set times, then interpolate on single bones.
-// Half the points each.
+// Stage 4. Interpolation: choose_poses at many times (at any constant pose rate, as the slides'
+// "somehow from the time" allows), then interpolate on single bones, each part of the transform
+// (rotation, scale, translation) against the ways students get it wrong. Half the points each.
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
+#include "checks/timing.hpp"
 #include "runner/wire.hpp"
 #include "stages.hpp" // the types only: the student's functions run in the child
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace grader {
 namespace {
-
-constexpr int pose_count = 6;
-
-std::vector<pose_blend> read_blends(const std::string& payload, std::size_t n) {
-    wire_reader in(payload);
-    std::vector<pose_blend> result(n);
-    for (pose_blend& b : result) b.current = in.i32(), b.next = in.i32(), b.t = in.f32();
-    in.expect_end();
-    return result;
-}
 
 std::string describe(const pose_blend& b) {
     return "current " + std::to_string(b.current) + ", next " + std::to_string(b.next) + ", t " + number(b.t);
 }
 
-// Why a choice is wrong, in the student's terms; empty when it matches.
-std::string choice_diagnosis(const pose_blend& want, const pose_blend& got, float time, float tol) {
-    const bool t_ok = std::abs(want.t - got.t) <= tol;
+// The fixed number of poses the answers wrap around at, when it is not `pose_count`: the count
+// is written into the code instead of taken from the argument.
+bool fits_count(const rate_answers& a, double rate, int count, float tol) {
+    for (std::size_t i = 0; i < a.times.size(); ++i) {
+        const pose_blend got = a.blends[i], want = expected_blend(rate, a.times[i], count, got, tol);
+        if (got.current != want.current || got.next != want.next ||
+            std::abs(got.t - want.t) > parameter_tolerance(rate, a.times[i], tol))
+            return false;
+    }
+    return true;
+}
+
+int hard_coded_count(const rate_answers& a, double rate, float tol) {
+    if (fits_count(a, rate, a.pose_count, tol)) return 0;
+    for (int m = 1; m <= 64; ++m)
+        if (m != a.pose_count && fits_count(a, rate, m, tol)) return m;
+    return 0;
+}
+
+// Why one answer is wrong, in the student's terms; empty when it is right.
+std::string choice_diagnosis(const pose_blend& want, const pose_blend& got, float time, double rate,
+                             int pose_count, float tol) {
+    const float t_tol = parameter_tolerance(rate, time, tol);
+    const bool t_ok = std::abs(want.t - got.t) <= t_tol;
     if (got.current == want.current && got.next == want.next && t_ok) return {};
+    const std::string n = std::to_string(pose_count);
+    if (got.current == want.current && t_ok && got.current == pose_count - 1 && got.next == pose_count)
+        return "the next pose is not wrapped around: after the last pose (" + std::to_string(pose_count - 1) +
+               ") comes pose 0, next = (current + 1) % " + n;
     if (got.current >= pose_count || got.next >= pose_count || got.current < 0 || got.next < 0)
         return "no wrap-around after the last pose: at time " + number(time) +
-               " the poses must be taken modulo " + std::to_string(pose_count);
-    if (got.current == want.current && got.next == want.next && std::abs(want.t - (1.f - got.t)) <= tol)
+               " the poses must be taken modulo the pose count (" + n + ")";
+    if (got.current == want.current && got.next == want.next && std::abs(want.t - (1.f - got.t)) <= t_tol)
         return "the parameter is reversed: t should grow from 0 at the current pose to 1 at the next";
     if (got.current == want.current && got.next != want.next && t_ok)
         return "the next pose is wrong: next = (current + 1), wrapping to 0 after the last pose";
     if (got.current == 0 && got.next == 0)
         return "always pose 0: compute the current pose from the time, e.g. floor(time)";
-    return "the pose or parameter chosen differs from the reference's";
+    const double u = rate * static_cast<double>(time);
+    if (u >= 1 && std::abs(got.t - static_cast<float>(u)) <= t_tol)
+        return "t is the time itself, not its fraction: t = time - floor(time) lies in [0, 1)";
+    const int rounded = static_cast<int>(std::fmod(std::round(u), static_cast<double>(pose_count)));
+    if (got.current == rounded && got.current != want.current)
+        return "the time is rounded to the nearest pose: the current pose is floor(time), the one we come "
+               "from";
+    return "the pose or parameter chosen differs from floor(time) and its fraction";
 }
 
 struct interpolation_case {
@@ -66,65 +91,158 @@ std::vector<interpolation_case> interpolation_cases(const model& m) {
     return cases;
 }
 
-bone_pose with_rotation(const interpolation_case& c, glm::quat q) {
-    return {q, glm::mix(c.a.scale, c.b.scale, c.t), glm::mix(c.a.translation, c.b.translation, c.t)};
+// One way of blending one part of the transform, right or wrong.
+template <class T> struct way {
+    const char* name; // how the report says it; empty for the right way
+    std::function<T(const T& a, const T& b, float t)> blend;
+};
+
+glm::quat slerp_long_way(const glm::quat& a, const glm::quat& b, float t) {
+    const float angle = std::acos(std::clamp(glm::dot(a, b), -1.f, 1.f));
+    if (std::sin(angle) < 1e-4f) return a;
+    return (std::sin((1 - t) * angle) * a + std::sin(t * angle) * b) / std::sin(angle);
 }
 
-struct mistake {
-    const char* diagnosis;
-    bone_pose (*predict)(const interpolation_case&);
-};
+const std::vector<way<glm::quat>>& rotation_ways() {
+    static const std::vector<way<glm::quat>> list{
+        {"", [](const glm::quat& a, const glm::quat& b, float t) { return glm::slerp(a, b, t); }},
+        {"lerped without normalising: use glm::slerp (a lerped quaternion is not a rotation)",
+         [](const glm::quat& a, const glm::quat& b, float t) { return a * (1 - t) + b * t; }},
+        {"lerped and normalised (nlerp): close, but not constant speed; use glm::slerp",
+         [](const glm::quat& a, const glm::quat& b, float t) {
+             return glm::normalize(a * (1 - t) + (glm::dot(a, b) < 0 ? -b : b) * t);
+         }},
+        {"lerped and normalised (nlerp), without the shortest path either; use glm::slerp",
+         [](const glm::quat& a, const glm::quat& b, float t) { return glm::normalize(a * (1 - t) + b * t); }},
+        {"the shortest path is not taken: when dot(a, b) < 0, negate one quaternion before slerping "
+         "(glm::slerp does)",
+         slerp_long_way},
+        {"reversed: slerp(b, a, t) goes from the second to the first",
+         [](const glm::quat& a, const glm::quat& b, float t) { return glm::slerp(b, a, t); }},
+        {"not interpolated: always the first rotation",
+         [](const glm::quat& a, const glm::quat&, float) { return a; }},
+        {"not interpolated: always the second rotation",
+         [](const glm::quat&, const glm::quat& b, float) { return b; }},
+    };
+    return list;
+}
 
-const std::vector<mistake> known_mistakes{
-    {"rotations lerped without normalising: use glm::slerp (a lerped quaternion is not a rotation)",
-     [](const interpolation_case& c) {
-         return with_rotation(c, c.a.rotation * (1 - c.t) + c.b.rotation * c.t);
-     }},
-    {"rotations lerped and normalised (nlerp): close, but not constant speed; use glm::slerp",
-     [](const interpolation_case& c) {
-         const glm::quat b = glm::dot(c.a.rotation, c.b.rotation) < 0 ? -c.b.rotation : c.b.rotation;
-         return with_rotation(c, glm::normalize(c.a.rotation * (1 - c.t) + b * c.t));
-     }},
-    {"rotations lerped and normalised (nlerp), without the shortest path either; use glm::slerp",
-     [](const interpolation_case& c) {
-         return with_rotation(c, glm::normalize(c.a.rotation * (1 - c.t) + c.b.rotation * c.t));
-     }},
-    {"the shortest path is not taken: when dot(a, b) < 0, negate one quaternion before slerping (glm::slerp "
-     "does)",
-     [](const interpolation_case& c) {
-         const float cos_angle = std::clamp(glm::dot(c.a.rotation, c.b.rotation), -1.f, 1.f),
-                     angle = std::acos(cos_angle);
-         if (std::sin(angle) < 1e-4f) return with_rotation(c, c.a.rotation);
-         const glm::quat q =
-             (std::sin((1 - c.t) * angle) * c.a.rotation + std::sin(c.t * angle) * c.b.rotation) /
-             std::sin(angle);
-         return with_rotation(c, q);
-     }},
-    {"the parameter is reversed: t = 0 must give the first transform, t = 1 the second",
-     [](const interpolation_case& c) {
-         return bone_pose{glm::slerp(c.b.rotation, c.a.rotation, c.t), glm::mix(c.b.scale, c.a.scale, c.t),
-                          glm::mix(c.b.translation, c.a.translation, c.t)};
-     }},
-    {"always one pose: interpolate returns its first transform; blend the two with slerp and mix",
-     [](const interpolation_case& c) { return c.a; }},
-    {"always one pose: interpolate returns its second transform; blend the two with slerp and mix",
-     [](const interpolation_case& c) { return c.b; }},
-};
+// Scale and translation are mixed the same way, and go wrong the same ways.
+template <class T> const std::vector<way<T>>& mix_ways() {
+    static const std::vector<way<T>> list{
+        {"", [](const T& a, const T& b, float t) { return glm::mix(a, b, t); }},
+        {"reversed: mix(b, a, t) goes from the second to the first",
+         [](const T& a, const T& b, float t) { return glm::mix(b, a, t); }},
+        {"not interpolated: always the first", [](const T& a, const T&, float) { return a; }},
+        {"not interpolated: always the second", [](const T&, const T& b, float) { return b; }},
+        {"a + t * b instead of mix(a, b, t) = a + t * (b - a)",
+         [](const T& a, const T& b, float t) { return a + t * b; }},
+        {"a * (1 - t) + b instead of mix(a, b, t) = a * (1 - t) + b * t",
+         [](const T& a, const T& b, float t) { return a * (1 - t) + b; }},
+        {"the midpoint (a + b) / 2 whatever t", [](const T& a, const T& b, float) { return (a + b) / 2.f; }},
+    };
+    return list;
+}
 
-check_result& half(check_result& r, double fraction) {
+bool close(const glm::quat& x, const glm::quat& y, float tol) { // the same rotation up to sign
+    const auto near = [tol](const glm::quat& p, const glm::quat& q) {
+        return std::abs(p.w - q.w) <= tol && std::abs(p.x - q.x) <= tol && std::abs(p.y - q.y) <= tol &&
+               std::abs(p.z - q.z) <= tol;
+    };
+    return near(x, y) || near(x, -y);
+}
+bool close(float x, float y, float tol) {
+    return std::abs(x - y) <= tol;
+}
+bool close(const glm::vec3& x, const glm::vec3& y, float tol) {
+    return glm::length(x - y) <= tol;
+}
+
+// The first of `ways` that gives what the student's interpolate gave for one part of the
+// transform in every case: its index, or -1.
+template <class T, class Part>
+int way_taken(const std::vector<way<T>>& ways, const std::vector<interpolation_case>& cases,
+              const std::vector<bone_pose>& got, Part part, float tol) {
+    for (std::size_t w = 0; w < ways.size(); ++w) {
+        bool fits = true;
+        for (std::size_t i = 0; i < cases.size() && fits; ++i)
+            fits = close(ways[w].blend(part(cases[i].a), part(cases[i].b), cases[i].t), part(got[i]), tol);
+        if (fits) return static_cast<int>(w);
+    }
+    return -1;
+}
+
+// What is wrong with interpolate, part by part; empty when each part is blended the right way.
+std::string interpolation_diagnosis(const std::vector<interpolation_case>& cases,
+                                    const std::vector<bone_pose>& got, float tol) {
+    const int r = way_taken(
+        rotation_ways(), cases, got, [](const bone_pose& p) { return p.rotation; }, tol);
+    const int s = way_taken(
+        mix_ways<float>(), cases, got, [](const bone_pose& p) { return p.scale; }, tol);
+    const int t = way_taken(
+        mix_ways<glm::vec3>(), cases, got, [](const bone_pose& p) { return p.translation; }, tol);
+    // The same wrong blend of all three parts is one mistake with a name of its own.
+    if (r == 5 && s == 1 && t == 1)
+        return "the parameter is reversed: t = 0 must give the first transform, t = 1 the second";
+    if (r == 6 && s == 2 && t == 2)
+        return "always one pose: interpolate returns its first transform; blend the two with slerp and mix";
+    if (r == 7 && s == 3 && t == 3)
+        return "always one pose: interpolate returns its second transform; blend the two with slerp and mix";
+    std::vector<std::string> parts;
+    const auto part = [&](const char* what, int w, const char* name) {
+        if (w == 0) return;
+        parts.push_back(std::string(what) +
+                        (w < 0 ? " differs from the reference's" : std::string(": ") + name));
+    };
+    part("rotation", r, r > 0 ? rotation_ways()[r].name : "");
+    part("scale", s, s > 0 ? mix_ways<float>()[s].name : "");
+    part("translation", t, t > 0 ? mix_ways<glm::vec3>()[t].name : "");
+    std::string text;
+    for (const std::string& p : parts) text += (text.empty() ? "" : "; ") + p;
+    if (r < 0 && s < 0 && t < 0) return "interpolate differs from the reference's";
+    return text.empty() ? text : "interpolate: " + text;
+}
+
+check_result& fraction_of(check_result& r, double fraction) {
     r.points = r.max_points * fraction;
     return r;
+}
+
+// The choose_poses half: empty when every answer fits one constant rate; else the diagnosis,
+// with the first wrong answer in `details`.
+std::string choice_problem(const grading_context& context, const rate_answers& main,
+                           const rate_answers& other, std::vector<std::string>& details,
+                           std::vector<std::string>& notes) {
+    const float tol = context.config.tolerance.parameter;
+    const pose_rate rate = find_pose_rate(main.times, main.blends, main.pose_count, tol);
+    const double k = rate.constant ? rate.rate : 1.0;
+    for (const rate_answers* a : {&main, &other}) {
+        if (const int m = hard_coded_count(*a, k, tol))
+            return "the pose count is hard-coded: the poses wrap around after " + std::to_string(m) +
+                   ", but there are " + std::to_string(a->pose_count) + "; use the argument pose_count";
+        for (std::size_t i = 0; i < a->times.size(); ++i) {
+            const pose_blend want = expected_blend(k, a->times[i], a->pose_count, a->blends[i], tol);
+            std::string problem = choice_diagnosis(want, a->blends[i], a->times[i], k, a->pose_count, tol);
+            if (problem.empty()) continue;
+            details = {"choose_poses, first wrong at time " + number(a->times[i]) + " (" +
+                           std::to_string(a->pose_count) + " poses, " + describe_rate(k) + ")",
+                       "expected " + describe(want), "got      " + describe(a->blends[i])};
+            return problem;
+        }
+    }
+    notes.push_back("pose rate: " + describe_rate(k) + " (current = floor(" +
+                    (k == 1 ? std::string("time") : number(static_cast<float>(k)) + " * time") +
+                    ") mod the pose count)");
+    return {};
 }
 
 } // namespace
 
 check_result check_stage4(const grading_context& context) {
     check_result result = start_check(context, "stage4", "Stage 4. Interpolation between the poses");
-    const std::vector<float>& times = context.config.times;
-    fw::byte_writer choose_request;
-    choose_request.i32(pose_count);
-    choose_request.u32(static_cast<std::uint32_t>(times.size()));
-    for (float t : times) choose_request.f32(t);
+    const int pose_count = static_cast<int>(context.human.poses.size());
+    // A second count, never the model's: a count written into the code shows on one of the two.
+    const rate_answers main = ask_rate(context, pose_count), other = ask_rate(context, pose_count + 3);
 
     const std::vector<interpolation_case> cases = interpolation_cases(context.human);
     fw::byte_writer interpolate_request;
@@ -132,75 +250,56 @@ check_result check_stage4(const grading_context& context) {
     for (const auto& c : cases)
         put_bone_pose(interpolate_request, c.a), put_bone_pose(interpolate_request, c.b),
             interpolate_request.f32(c.t);
-
-    const task_reply want_choice = context.reference.run(task::choose, choose_request.data());
     const task_reply want_interp = context.reference.run(task::interpolate, interpolate_request.data());
-    if (!want_choice.ok || !want_interp.ok) throw grader_error("the reference failed stage 4");
-    const auto expected_blends = read_blends(want_choice.payload, times.size());
+    if (!want_interp.ok) throw grader_error("the reference failed stage 4: " + want_interp.problem);
     wire_reader expected_in(want_interp.payload);
     std::vector<bone_pose> expected_poses;
     for (std::size_t i = 0; i < cases.size(); ++i) expected_poses.push_back(expected_in.pose());
 
-    const task_reply got_choice = context.student.run(task::choose, choose_request.data());
     const task_reply got_interp = context.student.run(task::interpolate, interpolate_request.data());
-    if (!got_choice.ok) return errored(result, got_choice);
+    for (const rate_answers* a : {&main, &other}) {
+        if (!a->reply.ok) return errored(result, a->reply);
+        if (!a->malformed.empty()) return errored(result, a->reply, a->malformed);
+    }
     if (!got_interp.ok) return errored(result, got_interp);
-
-    std::vector<pose_blend> blends;
     std::vector<bone_pose> poses;
     try {
-        blends = read_blends(got_choice.payload, times.size());
         wire_reader in(got_interp.payload);
         for (std::size_t i = 0; i < cases.size(); ++i) poses.push_back(in.pose());
         in.expect_end();
     } catch (const wire_error& e) {
-        return errored(result, got_choice, std::string("sent a malformed reply: ") + e.what());
+        return errored(result, got_interp, std::string("sent a malformed reply: ") + e.what());
     }
 
     bool stub_choice = true, stub_interp = true;
-    for (const pose_blend& b : blends) stub_choice &= b.current == 0 && b.next == 0 && b.t == 0.f;
+    for (const rate_answers* a : {&main, &other})
+        for (const pose_blend& b : a->blends) stub_choice &= b.current == 0 && b.next == 0 && b.t == 0.f;
     for (std::size_t i = 0; i < cases.size(); ++i)
         stub_interp &= matrix_difference(poses[i], cases[i].a) == 0.f;
     if (stub_choice && stub_interp)
         return failed(result, verdict::not_implemented, "not implemented yet", {});
 
-    const float tol = context.config.tolerance.parameter;
-    std::string choice_problem;
     std::vector<std::string> details;
-    for (std::size_t i = 0; i < times.size() && choice_problem.empty(); ++i) {
-        choice_problem = choice_diagnosis(expected_blends[i], blends[i], times[i], tol);
-        if (!choice_problem.empty())
-            details = {"choose_poses, first wrong at time " + number(times[i]) + " (" +
-                           std::to_string(pose_count) + " poses)",
-                       "expected " + describe(expected_blends[i]), "got      " + describe(blends[i])};
-    }
+    const std::string choose_problem = choice_problem(context, main, other, details, result.notes);
 
     const float interp_tol = context.config.tolerance.interpolated;
     std::string interp_problem;
     for (std::size_t i = 0; i < cases.size() && interp_problem.empty(); ++i) {
         if (matrix_difference(expected_poses[i], poses[i]) <= interp_tol) continue;
-        interp_problem = "interpolate differs from the reference's";
-        for (const mistake& m : known_mistakes) {
-            bool matches = true;
-            for (std::size_t j = 0; j < cases.size() && matches; ++j)
-                matches = matrix_difference(m.predict(cases[j]), poses[j]) <= 10 * interp_tol;
-            if (matches) {
-                interp_problem = m.diagnosis;
-                break;
-            }
-        }
+        interp_problem = interpolation_diagnosis(cases, poses, 10 * interp_tol);
+        if (interp_problem.empty()) interp_problem = "interpolate differs from the reference's";
         details.push_back("interpolate, first wrong: from " + describe(cases[i].a) + " to " +
                           describe(cases[i].b) + " at t = " + number(cases[i].t));
         for (const std::string& line : describe_difference(expected_poses[i], poses[i], interp_tol))
             details.push_back(line);
     }
-    if (choice_problem.empty() && interp_problem.empty()) return passed(result);
-    const double earned = (choice_problem.empty() ? 0.5 : 0.0) + (interp_problem.empty() ? 0.5 : 0.0);
-    std::string diagnosis = choice_problem.empty()   ? interp_problem
-                            : interp_problem.empty() ? choice_problem
-                                                     : choice_problem + "; and " + interp_problem;
+    if (choose_problem.empty() && interp_problem.empty()) return passed(result);
+    const double earned = (choose_problem.empty() ? 0.5 : 0.0) + (interp_problem.empty() ? 0.5 : 0.0);
+    const std::string diagnosis = choose_problem.empty()   ? interp_problem
+                                  : interp_problem.empty() ? choose_problem
+                                                           : choose_problem + "; and " + interp_problem;
     failed(result, verdict::fail, diagnosis, details);
-    return half(result, earned);
+    return fraction_of(result, earned);
 }
 
 } // namespace grader

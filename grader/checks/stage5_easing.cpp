@@ -1,57 +1,57 @@
-// Stage 5. Easing: ease sampled over [0, 1], and at the parameters the set times give.
+// Stage 5. Easing. The slides ask for "some easing function, for example 3t^2 - 2t^3": any
+// function that eases passes, graded on the properties an easing must have (checks/timing.hpp),
+// sampled at 1,001 points of [0, 1]. One that slows at one end only gets half the points.
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
-#include "runner/wire.hpp"
-
-#include <cmath>
+#include "checks/timing.hpp"
 
 namespace grader {
 
 check_result check_stage5(const grading_context& context) {
     check_result result = start_check(context, "stage5", "Stage 5. Easing");
-    std::vector<float> samples;
-    for (int i = 0; i <= 20; ++i) samples.push_back(static_cast<float>(i) / 20.f);
-    for (float time : context.config.times) samples.push_back(time - std::floor(time));
-    fw::byte_writer request;
-    request.u32(static_cast<std::uint32_t>(samples.size()));
-    for (float t : samples) request.f32(t);
+    const easing_answers got = ask_easing(context);
+    if (!got.reply.ok) return errored(result, got.reply);
+    if (!got.malformed.empty()) return errored(result, got.reply, got.malformed);
 
-    const task_reply want = context.reference.run(task::ease, request.data());
-    if (!want.ok) throw grader_error("the reference failed stage 5: " + want.problem);
-    const task_reply got = context.student.run(task::ease, request.data());
-    if (!got.ok) return errored(result, got);
-
-    std::vector<float> expected, actual;
-    try {
-        wire_reader e(want.payload), a(got.payload);
-        for (std::size_t i = 0; i < samples.size(); ++i)
-            expected.push_back(e.f32()), actual.push_back(a.f32());
-        a.expect_end();
-    } catch (const wire_error& e) {
-        return errored(result, got, std::string("sent a malformed reply: ") + e.what());
-    }
-
-    const float tol = context.config.tolerance.easing;
-    bool identity = true, matches = true;
-    std::size_t first = 0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        identity &= std::abs(actual[i] - samples[i]) <= tol;
-        const bool ok = std::abs(actual[i] - expected[i]) <= tol;
-        if (!ok && matches) first = i;
-        matches &= ok;
-    }
-    if (matches) return passed(result);
-    if (identity)
+    const easing_analysis a = analyse_easing(got.parameters, got.values, context.config.tolerance.easing);
+    if (a.identity)
         return failed(result, verdict::not_implemented, "not implemented yet: no easing, ease(t) returns t",
                       {});
+    if (!a.known.empty()) result.notes.push_back("easing: " + a.known);
+    if (a.valid()) {
+        if (a.known.empty())
+            result.notes.push_back("easing: a function of its own, which eases at both ends");
+        return passed(result);
+    }
 
-    std::string diagnosis = "a different easing: expected 3t^2 - 2t^3 (smoothstep)";
-    if (std::abs(actual[0]) > tol || std::abs(actual[20] - 1.f) > tol)
-        diagnosis = "the easing must keep the ends: ease(0) = 0 and ease(1) = 1";
-    return failed(result, verdict::fail, diagnosis,
-                  {"first wrong: ease(" + number(samples[first]) + ")", "expected " + number(expected[first]),
-                   "got      " + number(actual[first]), "tolerance: " + number(tol)});
+    std::string diagnosis;
+    std::vector<std::string> details;
+    for (const easing_fault& f : a.faults) {
+        diagnosis += (diagnosis.empty() ? "" : "; and ") + f.diagnosis;
+        details.push_back(f.detail);
+    }
+    if (a.faults.empty()) {
+        const std::string slope = "slope over [0, 0.01]: " + number(static_cast<float>(a.start_slope)) +
+                                  ", over [0.99, 1]: " + number(static_cast<float>(a.end_slope)) +
+                                  " (linear: 1)";
+        if (!a.slows_at_start && !a.slows_at_end)
+            diagnosis =
+                "does not ease: it slows neither out of the current pose (near t = 0) nor into the next "
+                "(near t = 1); try 3t^2 - 2t^3";
+        else if (!a.slows_at_end)
+            diagnosis = "does not slow into the next pose: near t = 1 it is as fast as linear or faster (an "
+                        "ease-in only); an easing slows at both ends, e.g. 3t^2 - 2t^3";
+        else
+            diagnosis =
+                "does not slow out of the current pose: near t = 0 it is as fast as linear or faster (an "
+                "ease-out only); an easing slows at both ends, e.g. 3t^2 - 2t^3";
+        details.push_back(slope);
+        failed(result, verdict::fail, diagnosis, details);
+        if (a.slows_at_start != a.slows_at_end) result.points = result.max_points / 2;
+        return result;
+    }
+    return failed(result, verdict::fail, diagnosis, details);
 }
 
 } // namespace grader

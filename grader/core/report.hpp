@@ -24,6 +24,9 @@ struct check_result {
     verdict outcome = verdict::error;
     std::string diagnosis;            // one line in the student's terms
     std::vector<std::string> details; // where it first goes wrong: expected and got
+    // What the grader saw that is not a fault, whatever the verdict: which of the choices the
+    // slides leave open the student took ("easing: smootherstep", "pose rate: 2 poses per time unit").
+    std::vector<std::string> notes{};
 };
 
 struct grade_report {

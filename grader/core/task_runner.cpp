@@ -119,6 +119,28 @@ void task_runner::keep_compiled_shaders(const std::filesystem::path& cache_dir) 
 }
 
 task_reply task_runner::run(task t, const std::string& request) const {
+    // Only the small replies: the frames and the skinned vertices are megabytes, asked once.
+    if (t != task::choose && t != task::ease && t != task::interpolate) return run_cached(t, request);
+    std::promise<task_reply> answer;
+    std::shared_future<task_reply> known;
+    {
+        const std::lock_guard lock(asked_mutex_);
+        const auto [at, first] =
+            asked_.try_emplace(std::to_string(static_cast<unsigned>(t)) + ':' + request, answer.get_future());
+        if (!first) known = at->second;
+    }
+    if (known.valid()) return known.get();
+    try {
+        task_reply reply = run_cached(t, request);
+        answer.set_value(reply);
+        return reply;
+    } catch (...) {
+        answer.set_exception(std::current_exception());
+        throw;
+    }
+}
+
+task_reply task_runner::run_cached(task t, const std::string& request) const {
     if (cache_dir_.empty()) return run_child_task(t, request);
     const std::filesystem::path entry =
         cache_dir_ /

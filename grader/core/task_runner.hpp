@@ -10,6 +10,9 @@
 #include "submission/build_stages.hpp"
 
 #include <filesystem>
+#include <future>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -31,6 +34,8 @@ class task_runner {
                 std::filesystem::path vertex_shader, std::filesystem::path model_dir,
                 std::filesystem::path work_dir, process_limits limits, const sandbox& box);
 
+    // Two checks that ask the same small question (stage 5 and the images both need the easing)
+    // get the answer of one child: the first asks, the other waits for it.
     task_reply run(task t, const std::string& request) const;
 
     // Keeps successful replies in `dir`, named by the request and `salt` (which must change with
@@ -41,6 +46,7 @@ class task_runner {
     void keep_compiled_shaders(const std::filesystem::path& cache_dir);
 
   private:
+    task_reply run_cached(task t, const std::string& request) const;
     task_reply run_child_task(task t, const std::string& request) const;
     const build_recipe& recipe_;
     std::filesystem::path library_dir_, vertex_shader_, model_dir_, work_dir_;
@@ -49,6 +55,8 @@ class task_runner {
     std::filesystem::path cache_dir_;
     std::string cache_salt_;
     std::optional<shader_cache> shaders_;
+    mutable std::mutex asked_mutex_;
+    mutable std::map<std::string, std::shared_future<task_reply>> asked_;
 };
 
 // "SIGSEGV: segmentation fault" and the like, for the signals student code dies of.

@@ -180,6 +180,13 @@ void write_details(std::ostream& out, const check_result& check) {
         out << indent << ellipsis << " and " << details.size() - max_details << " more\n";
 }
 
+// The choices the student made where the slides leave one: shown for a pass too.
+void write_notes(std::ostream& out, const check_result& check) {
+    const std::string indent(detail_indent, ' ');
+    for (const std::string& note : check.notes)
+        out << indent << truncate("note: " + display::one_line(note), line_width - detail_indent) << '\n';
+}
+
 // A file the grader did not use may hold work the student expected to count: say so.
 void write_ignored_files(std::ostream& out, const grade_report& report) {
     if (report.ignored_files.empty()) return;
@@ -196,6 +203,7 @@ void write_console(std::ostream& out, const grade_report& report, bool colour) {
     for (const check_result& check : report.checks) {
         write_check_line(out, check, c, colour);
         if (check.outcome != verdict::pass) write_details(out, check);
+        write_notes(out, check);
     }
     write_ignored_files(out, report);
     out << "Total: " << display::format_score(report.points(), report.max_points()) << '\n';

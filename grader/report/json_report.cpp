@@ -46,6 +46,7 @@ json check_json(const check_result& check) {
     c["verdict"] = to_string(check.outcome);
     c["diagnosis"] = text(check.diagnosis);
     c["details"] = text_list(check.details);
+    c["notes"] = text_list(check.notes);
     return c;
 }
 

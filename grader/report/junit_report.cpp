@@ -61,6 +61,7 @@ std::string failure_body(const check_result& check) {
     std::string body = "Points: " + display::format_score(check.points, check.max_points);
     if (!check.diagnosis.empty()) body += "\n" + check.diagnosis;
     for (const std::string& d : check.details) body += "\n" + d;
+    for (const std::string& n : check.notes) body += "\nnote: " + n;
     return body;
 }
 

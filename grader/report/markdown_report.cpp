@@ -70,6 +70,15 @@ std::string failing_section(const check_result& c) {
     return md;
 }
 
+// The choices the student made where the slides leave one, for every check that names one.
+std::string notes(const grade_report& report) {
+    std::string md;
+    for (const check_result& c : report.checks)
+        for (const std::string& note : c.notes)
+            md += "- " + inline_text(c.title) + ": " + inline_text(note) + "\n";
+    return md.empty() ? md : "\n**Seen:**\n" + md;
+}
+
 // A file the grader did not use may hold work the student expected to count: say so.
 std::string ignored_files(const grade_report& report) {
     if (report.ignored_files.empty()) return {};
@@ -94,6 +103,7 @@ std::string to_markdown(const grade_report& report) {
         "## Skinning grader: " + display::format_score(report.points(), report.max_points()) + "\n\n";
     if (!report.submission.empty()) md += "**Submission:** " + inline_text(report.submission) + "\n\n";
     md += table(report);
+    md += notes(report);
     md += ignored_files(report);
     for (const check_result& c : report.checks)
         if (c.outcome != verdict::pass) md += failing_section(c);

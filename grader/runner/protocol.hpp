@@ -20,6 +20,13 @@ enum class task : std::uint32_t {
     frames = 7,      // end to end: render the student's whole pipeline at the times sent
 };
 
+// How the frames task is told which moment to draw.
+enum class frame_kind : std::uint32_t {
+    at_time = 1,        // f32 time: the stages' own choose_poses and ease, as the program draws
+    at_blend = 2,       // i32 current, i32 next, f32 t: the stages' own ease(t)
+    at_eased_blend = 3, // i32 current, i32 next, f32 t, f32 eased: no easing of its own
+};
+
 enum class reply_status : std::uint32_t {
     ok = 0,
     exception = 1,    // the student's code threw; text follows

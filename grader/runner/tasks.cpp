@@ -155,7 +155,9 @@ std::string ease_samples(wire_reader& in) {
     return out.data();
 }
 
-// End to end: the student's stages 1, 2, 4, 5 and shader together, as the student's program draws.
+// End to end: the student's stages 1, 2, 4, 5 and shader together, as the student's program draws
+// at a time; or, for the reference, at poses and a parameter the grader chose (the student's rate
+// and easing, checks/images.cpp). Each frame's reply starts with the poses and parameters used.
 std::string frames(const task_context& context, wire_reader& in) {
     const model m = load(context);
     const auto gl = make_context();
@@ -173,8 +175,27 @@ std::string frames(const task_context& context, wire_reader& in) {
     const std::uint32_t n = count(in);
     fw::byte_writer out;
     for (std::uint32_t k = 0; k < n; ++k) {
+        pose_blend blend;
+        float eased = 0;
+        switch (static_cast<frame_kind>(in.u32())) {
+        case frame_kind::at_time:
+            blend = choose_poses(in.f32(), static_cast<int>(m.poses.size()));
+            eased = ease(blend.t);
+            break;
+        case frame_kind::at_blend:
+            blend.current = in.i32(), blend.next = in.i32(), blend.t = in.f32();
+            eased = ease(blend.t);
+            break;
+        case frame_kind::at_eased_blend:
+            blend.current = in.i32(), blend.next = in.i32(), blend.t = in.f32();
+            eased = in.f32();
+            break;
+        default:
+            throw runner_failure("unknown kind of frame");
+        }
+        out.i32(blend.current), out.i32(blend.next), out.f32(blend.t), out.f32(eased);
         target.bind();
-        renderer->draw(fw::animate(m, in.f32()), camera, width, height, {});
+        renderer->draw(fw::blend_poses(m, blend.current, blend.next, eased), camera, width, height, {});
         const fw::image img = target.read();
         out.bytes(std::string(img.rgba.begin(), img.rgba.end()));
     }

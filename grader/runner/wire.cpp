@@ -77,8 +77,12 @@ std::string wire_reader::text(std::uint32_t max_length) {
 }
 
 std::string wire_reader::bytes(std::size_t count) {
+    return std::string(view(count));
+}
+
+std::string_view wire_reader::view(std::size_t count) {
     need(count);
-    std::string result(bytes_.substr(offset_, count));
+    const std::string_view result = bytes_.substr(offset_, count);
     offset_ += count;
     return result;
 }

@@ -36,6 +36,7 @@ class wire_reader {
     std::vector<bone_pose> poses(std::uint32_t max_count);
     std::string text(std::uint32_t max_length);
     std::string bytes(std::size_t count);
+    std::string_view view(std::size_t count); // the same without a copy: valid while the bytes are
 
     bool at_end() const { return offset_ == bytes_.size(); }
     void expect_end() const; // throws when bytes are left over

@@ -1,6 +1,6 @@
-#include "checks/image_plugin.hpp"
+#include "images/image_plugin.hpp"
 
-#include "checks/image_service_client.hpp"
+#include "images/image_service_client.hpp"
 #include "submission/submission.hpp"
 
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "checks/image_service_client.hpp"
+#include "images/image_service_client.hpp"
 
 #include "core/fingerprint.hpp"
 #include "images/image_service.hpp"

@@ -1,0 +1,271 @@
+#include "checks/timing.hpp"
+
+#include "checks/compare.hpp"
+#include "runner/wire.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+namespace grader {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Neighbouring samples are 0.001 apart: a correct easing steeper than 50 times linear there would
+// be a jump to the eye anyway (the steepest known in-out easings reach 5 to 7 times linear).
+constexpr float largest_step = 0.05f;
+// The slope over the first and last hundredth of [0, 1]; "slows" when clearly below linear (1).
+constexpr std::size_t slope_span = 10;
+constexpr double slow_slope = 0.9;
+
+struct known_easing {
+    const char* name;
+    std::function<double(double)> f;
+};
+
+double in_out(double t, double power) {
+    return t < 0.5 ? std::pow(2 * t, power) / 2 : 1 - std::pow(2 - 2 * t, power) / 2;
+}
+
+const std::vector<known_easing>& known_easings() {
+    static const std::vector<known_easing> list{
+        {"smoothstep 3t^2 - 2t^3", [](double t) { return t * t * (3 - 2 * t); }},
+        {"smootherstep 6t^5 - 15t^4 + 10t^3", [](double t) { return t * t * t * (t * (6 * t - 15) + 10); }},
+        {"sine in-out (1 - cos(pi t)) / 2", [](double t) { return (1 - std::cos(pi * t)) / 2; }},
+        {"quadratic in-out", [](double t) { return in_out(t, 2); }},
+        {"cubic in-out", [](double t) { return in_out(t, 3); }},
+        {"quartic in-out", [](double t) { return in_out(t, 4); }},
+        {"quintic in-out", [](double t) { return in_out(t, 5); }},
+        {"circular in-out",
+         [](double t) {
+             return t < 0.5 ? (1 - std::sqrt(1 - 4 * t * t)) / 2
+                            : (std::sqrt(1 - std::pow(2 - 2 * t, 2)) + 1) / 2;
+         }},
+        // Easings that slow at one end only: named so that the half marks say which one it is.
+        {"quadratic ease-in t^2", [](double t) { return t * t; }},
+        {"cubic ease-in t^3", [](double t) { return t * t * t; }},
+        {"quadratic ease-out 1 - (1 - t)^2", [](double t) { return 1 - (1 - t) * (1 - t); }},
+        {"cubic ease-out 1 - (1 - t)^3", [](double t) { return 1 - std::pow(1 - t, 3); }},
+        {"sine ease-in 1 - cos(pi t / 2)", [](double t) { return 1 - std::cos(pi * t / 2); }},
+        {"sine ease-out sin(pi t / 2)", [](double t) { return std::sin(pi * t / 2); }},
+    };
+    return list;
+}
+
+std::string sample(float t, float value) {
+    return "ease(" + number(t) + ") = " + number(value);
+}
+
+} // namespace
+
+std::vector<float> easing_parameters(const grader_config& config) {
+    std::vector<float> parameters;
+    for (std::size_t i = 0; i < dense_easing_samples; ++i)
+        parameters.push_back(static_cast<float>(i) / static_cast<float>(dense_easing_samples - 1));
+    for (float time : config.times) parameters.push_back(time - std::floor(time));
+    return parameters;
+}
+
+easing_analysis analyse_easing(const std::vector<float>& parameters, const std::vector<float>& values,
+                               float tolerance) {
+    easing_analysis a;
+    const std::size_t n = dense_easing_samples;
+    a.identity = true;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        a.identity &= std::abs(values[i] - parameters[i]) <= tolerance;
+    if (a.identity) return a;
+
+    const auto bad = std::find_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); });
+    if (bad != values.end()) {
+        const std::size_t i = static_cast<std::size_t>(bad - values.begin());
+        a.faults.push_back({"not a number: ease must give a finite value for every t in [0, 1]",
+                            "first at " + sample(parameters[i], values[i])});
+        return a; // every other property would only repeat it
+    }
+    if (std::abs(values[0]) > tolerance || std::abs(values[n - 1] - 1.f) > tolerance)
+        a.faults.push_back(
+            {"the ends are not kept: ease(0) must be 0 and ease(1) must be 1, so that each pose is "
+             "reached",
+             sample(0, values[0]) + ", " + sample(1, values[n - 1])});
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (values[i] < -tolerance || values[i] > 1.f + tolerance) {
+            a.faults.push_back({"leaves [0, 1]: the figure would overshoot a pose",
+                                "first at " + sample(parameters[i], values[i])});
+            break;
+        }
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        if (values[i + 1] < values[i] - tolerance) {
+            a.faults.push_back(
+                {"goes backwards: ease must not decrease, or the figure moves back towards the pose it "
+                 "left",
+                 "first from " + sample(parameters[i], values[i]) + " to " +
+                     sample(parameters[i + 1], values[i + 1])});
+            break;
+        }
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        if (std::abs(values[i + 1] - values[i]) > largest_step) {
+            a.faults.push_back({"jumps: ease must be continuous, or the figure jumps between two frames",
+                                "first from " + sample(parameters[i], values[i]) + " to " +
+                                    sample(parameters[i + 1], values[i + 1])});
+            break;
+        }
+    const double span = static_cast<double>(slope_span) / static_cast<double>(n - 1);
+    a.start_slope = (values[slope_span] - values[0]) / span;
+    a.end_slope = (values[n - 1] - values[n - 1 - slope_span]) / span;
+    a.slows_at_start = a.start_slope < slow_slope;
+    a.slows_at_end = a.end_slope < slow_slope;
+
+    for (const known_easing& k : known_easings()) {
+        bool same = true;
+        for (std::size_t i = 0; i < values.size() && same; ++i)
+            same = std::abs(values[i] - k.f(parameters[i])) <= 10 * tolerance;
+        if (same) {
+            a.known = k.name;
+            break;
+        }
+    }
+    return a;
+}
+
+std::vector<float> rate_times(const grader_config& config) {
+    // Small times first: at 0.01 even a rate of hundreds of poses per unit has not wrapped yet.
+    // Large ones make a pose count written into the code show at any rate.
+    std::vector<float> times{0.01f, 0.03f, 0.1f, 0.2f, 0.3f,   0.45f, 0.7f,
+                             0.9f,  1.7f,  2.2f, 3.3f, 37.45f, 91.3f};
+    times.insert(times.end(), config.times.begin(), config.times.end());
+    return times;
+}
+
+pose_blend blend_at(double rate, float time, int pose_count) {
+    const double u = rate * static_cast<double>(time), whole = std::floor(u);
+    pose_blend b;
+    b.current = static_cast<int>(std::fmod(whole, static_cast<double>(pose_count)));
+    b.next = (b.current + 1) % pose_count;
+    b.t = static_cast<float>(u - whole);
+    return b;
+}
+
+pose_blend expected_blend(double rate, float time, int pose_count, const pose_blend& got, float tolerance) {
+    pose_blend want = blend_at(rate, time, pose_count);
+    const float near = parameter_tolerance(rate, time, tolerance);
+    if (got.current == (want.current + 1) % pose_count && want.t >= 1.f - near && got.t <= near)
+        want.current = got.current, want.t -= 1.f;
+    else if (want.current == (got.current + 1) % pose_count && want.t <= near && got.t >= 1.f - near)
+        want.current = got.current, want.t += 1.f;
+    want.next = (want.current + 1) % pose_count;
+    return want;
+}
+
+float parameter_tolerance(double rate, float time, float tolerance) {
+    // A float product of size x is off by up to half its unit in the last place, x * 2^-24; the
+    // fraction taken from it inherits that error.
+    return tolerance + 4.f * static_cast<float>(rate * std::abs(static_cast<double>(time))) *
+                           std::numeric_limits<float>::epsilon();
+}
+
+namespace {
+
+// Distance from the answer's position in the cycle (current + t) to the expected one, around the
+// cycle: current 5 with t 0.9999 is as good as current 0 with t 0.0001.
+double cycle_distance(const pose_blend& got, double rate, float time, int pose_count) {
+    const double n = pose_count;
+    const double expected = std::fmod(rate * static_cast<double>(time), n);
+    const double d = std::fmod(std::abs(got.current + static_cast<double>(got.t) - expected), n);
+    return std::min(d, n - d);
+}
+
+bool plausible(const pose_blend& b, int pose_count, float tolerance) {
+    return b.current >= 0 && b.current < pose_count && std::isfinite(b.t) && b.t >= -tolerance &&
+           b.t <= 1.f + tolerance;
+}
+
+// A rate within float noise of a simple fraction (2, 0.5, 1.5, 10) is that fraction.
+double snapped(double rate) {
+    for (int q = 1; q <= 12; ++q) {
+        const double p = std::round(rate * q);
+        if (p >= 1 && std::abs(rate - p / q) <= 2e-5 * rate) return p / q;
+    }
+    return rate;
+}
+
+} // namespace
+
+pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose_blend>& answers,
+                         int pose_count, float tolerance) {
+    std::vector<std::size_t> order(times.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+    for (std::size_t i : order)
+        if (!plausible(answers[i], pose_count, tolerance)) return {};
+
+    // The first time that has moved gives a rough rate; each later time refines it, counting the
+    // whole cycles the earlier estimate says have passed.
+    double rate = 0;
+    for (std::size_t i : order) {
+        const double time = times[i], seen = answers[i].current + static_cast<double>(answers[i].t);
+        if (time <= 0) continue;
+        if (rate == 0) {
+            if (seen > 0) rate = seen / time;
+            continue;
+        }
+        const double predicted = rate * time;
+        const double cycles = std::round((predicted - seen) / pose_count);
+        const double unwrapped = seen + cycles * pose_count;
+        if (cycles < 0 || std::abs(unwrapped - predicted) > 0.25) break;
+        rate = unwrapped / time;
+    }
+    if (!(rate > 0)) return {};
+    rate = snapped(rate);
+    for (std::size_t i : order)
+        if (cycle_distance(answers[i], rate, times[i], pose_count) >
+            parameter_tolerance(rate, times[i], tolerance))
+            return {};
+    return {true, rate};
+}
+
+std::string describe_rate(double rate) {
+    return number(static_cast<float>(rate)) + (rate == 1 ? " pose" : " poses") + " per time unit";
+}
+
+easing_answers ask_easing(const grading_context& context) {
+    easing_answers a;
+    a.parameters = easing_parameters(context.config);
+    fw::byte_writer request;
+    request.u32(static_cast<std::uint32_t>(a.parameters.size()));
+    for (float t : a.parameters) request.f32(t);
+    a.reply = context.student.run(task::ease, request.data());
+    if (!a.reply.ok) return a;
+    try {
+        wire_reader in(a.reply.payload);
+        for (std::size_t i = 0; i < a.parameters.size(); ++i) a.values.push_back(in.f32());
+        in.expect_end();
+    } catch (const wire_error& e) {
+        a.malformed = std::string("sent a malformed reply: ") + e.what();
+    }
+    return a;
+}
+
+rate_answers ask_rate(const grading_context& context, int pose_count) {
+    rate_answers a;
+    a.times = rate_times(context.config);
+    a.pose_count = pose_count;
+    fw::byte_writer request;
+    request.i32(pose_count);
+    request.u32(static_cast<std::uint32_t>(a.times.size()));
+    for (float t : a.times) request.f32(t);
+    a.reply = context.student.run(task::choose, request.data());
+    if (!a.reply.ok) return a;
+    try {
+        wire_reader in(a.reply.payload);
+        a.blends.resize(a.times.size());
+        for (pose_blend& b : a.blends) b.current = in.i32(), b.next = in.i32(), b.t = in.f32();
+        in.expect_end();
+    } catch (const wire_error& e) {
+        a.malformed = std::string("sent a malformed reply: ") + e.what();
+    }
+    return a;
+}
+
+} // namespace grader

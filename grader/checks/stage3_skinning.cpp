@@ -9,9 +9,13 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <functional>
+#include <optional>
 
 namespace grader {
 namespace {
+
+// The share of the stage's points for the positions; the normals get the rest.
+constexpr double position_share = 0.6;
 
 struct skinned {
     glm::vec3 position, normal;
@@ -34,62 +38,160 @@ std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std
     return result;
 }
 
-// How the shader's two bones are combined; the known mistakes change one piece of it.
-struct skinning_rule {
-    bool translate_normals = false, apply_model = true, model_first = false, one_bone = false,
-         equal_weights = false, ignore_scale = false;
+// How a shader may skin: each piece (what one bone does to a point or a normal, how the two bones
+// are weighed, where `model` comes in) done right, or in one of the ways students get it wrong.
+// Positions and normals are explained separately: a mistake in one never hides behind the other.
+struct way {
+    const char* name; // how the report says it; empty for the right way
+    glm::vec3 (*move)(const bone_pose& b, const glm::vec3& v);
 };
 
-frame skin_on_cpu(const model& m, const std::vector<bone_pose>& bones, const glm::mat4& model_matrix,
-                  skinning_rule rule) {
-    frame f(m.skin.vertices.size());
-    const glm::mat4 applied = rule.apply_model ? model_matrix : glm::mat4(1.f);
-    for (std::size_t i = 0; i < f.size(); ++i) {
-        const vertex& v = m.skin.vertices[i];
-        glm::vec3 p(0.f), n(0.f);
-        const glm::vec3 rest =
-            rule.model_first ? glm::vec3(model_matrix * glm::vec4(v.position, 1.f)) : v.position;
-        float w[2] = {v.bone_weight[0] / 255.f, v.bone_weight[1] / 255.f};
-        if (rule.one_bone) w[0] = 1.f, w[1] = 0.f;
-        if (rule.equal_weights) w[0] = w[1] = 0.5f;
-        for (int k = 0; k < 2; ++k) {
-            bone_pose b = bones[v.bone_id[k]];
-            if (rule.ignore_scale) b.scale = 1.f;
-            p += w[k] * apply(b, rest);
-            n += w[k] * (rule.translate_normals ? apply(b, v.normal) : apply_to_direction(b, v.normal));
-        }
-        f[i].position = rule.model_first ? p : glm::vec3(applied * glm::vec4(p, 1.f));
-        // Moving `model` before the bones is a mistake students make for positions; normals keep it.
-        f[i].normal = glm::normalize(glm::mat3(applied) * n);
+const std::vector<way> point_ways{
+    {"", [](const bone_pose& b, const glm::vec3& p) { return apply(b, p); }},
+    {"the scale is ignored",
+     [](const bone_pose& b, const glm::vec3& p) { return b.rotation * p + b.translation; }},
+    {"the translation is missing",
+     [](const bone_pose& b, const glm::vec3& p) { return apply_to_direction(b, p); }},
+    {"the rotation is missing",
+     [](const bone_pose& b, const glm::vec3& p) { return b.scale * p + b.translation; }},
+    {"scaled after translating: scale * (rotate(q, p) + translation)",
+     [](const bone_pose& b, const glm::vec3& p) { return b.scale * (b.rotation * p + b.translation); }},
+    {"translated before rotating: scale * rotate(q, p + translation)",
+     [](const bone_pose& b, const glm::vec3& p) { return b.scale * (b.rotation * (p + b.translation)); }},
+    {"rotated the other way (the conjugate quaternion): bone_rotation is (w, x, y, z) and rotate(q, v) "
+     "already turns v by q",
+     [](const bone_pose& b, const glm::vec3& p) {
+         return b.scale * (glm::conjugate(b.rotation) * p) + b.translation;
+     }},
+};
+
+const std::vector<way> normal_ways{
+    {"", [](const bone_pose& b, const glm::vec3& n) { return apply_to_direction(b, n); }},
+    {"normals rotated without the bone's scale: where two bones of different scale meet, the blend tilts; "
+     "use "
+     "bone_scale * rotate(bone_rotation, normal) as for positions, without the translation",
+     [](const bone_pose& b, const glm::vec3& n) { return b.rotation * n; }},
+    {"translation applied to normals: a normal is a direction, so use only scale and rotation for it",
+     [](const bone_pose& b, const glm::vec3& n) { return apply(b, n); }},
+    {"normals not skinned: they stay as in the rest pose; rotate them with the bones too",
+     [](const bone_pose&, const glm::vec3& n) { return n; }},
+    {"normals rotated the other way (the conjugate quaternion)",
+     [](const bone_pose& b, const glm::vec3& n) { return b.scale * (glm::conjugate(b.rotation) * n); }},
+};
+
+struct weighing {
+    const char* name;
+    glm::vec2 (*weights)(glm::vec2 w);
+};
+
+const std::vector<weighing> weighings{
+    {"", [](glm::vec2 w) { return w; }},
+    {"one bone only: the second bone in in_bone_id.y and the weights in in_bone_weight are not used",
+     [](glm::vec2) { return glm::vec2(1, 0); }},
+    {"the weights are ignored: weigh each bone's result with in_bone_weight",
+     [](glm::vec2) { return glm::vec2(0.5f); }},
+    {"the weights are swapped: in_bone_weight.x goes with in_bone_id.x",
+     [](glm::vec2 w) { return glm::vec2(w.y, w.x); }},
+    {"the second bone is left out: add in_bone_weight.y times the second bone's result",
+     [](glm::vec2 w) { return glm::vec2(w.x, 0); }},
+};
+
+enum class model_place { after, missing, before };
+const std::vector<std::pair<model_place, const char*>> point_model_places{
+    {model_place::after, ""},
+    {model_place::missing, "the model matrix is missing: apply `model` after the skeletal transforms"},
+    {model_place::before, "the model matrix is applied in the wrong place: first the bones, then `model`"},
+};
+const std::vector<std::pair<model_place, const char*>> normal_model_places{
+    {model_place::after, ""},
+    {model_place::missing, "the model matrix is missing: apply mat3(model) after the skeletal transforms"},
+};
+
+struct skinning_rule {
+    std::size_t way = 0, weighing = 0, place = 0; // indices into the lists above
+    bool right() const { return way == 0 && weighing == 0 && place == 0; }
+};
+
+// What a shader skinning by `rule` outputs for vertex `v`: its position, or its normal.
+glm::vec3 skin_vertex(const vertex& v, const std::vector<bone_pose>& bones, const glm::mat4& model_matrix,
+                      skinning_rule rule, bool normal) {
+    const way& how = (normal ? normal_ways : point_ways)[rule.way];
+    const model_place place = (normal ? normal_model_places : point_model_places)[rule.place].first;
+    const glm::vec3 input = normal ? v.normal : v.position;
+    const glm::vec3 rest =
+        place == model_place::before ? glm::vec3(model_matrix * glm::vec4(input, 1.f)) : input;
+    const glm::vec2 w =
+        weighings[rule.weighing].weights({v.bone_weight[0] / 255.f, v.bone_weight[1] / 255.f});
+    const glm::vec3 sum =
+        w.x * how.move(bones[v.bone_id[0]], rest) + w.y * how.move(bones[v.bone_id[1]], rest);
+    if (normal) {
+        const glm::vec3 n = place == model_place::missing ? sum : glm::mat3(model_matrix) * sum;
+        return glm::normalize(n); // compared after normalising, as the shader's last line does
     }
-    return f;
+    return place == model_place::after ? glm::vec3(model_matrix * glm::vec4(sum, 1.f)) : sum;
 }
 
-// Index of the first vertex out of tolerance, or -1.
-int first_wrong(const frame& want, const frame& got, float position_tol, float normal_tol) {
-    for (std::size_t i = 0; i < want.size(); ++i)
-        if (!(glm::length(want[i].position - got[i].position) <= position_tol) ||
-            !(glm::length(want[i].normal - got[i].normal) <= normal_tol))
-            return static_cast<int>(i);
+// Index of the first vertex of `got` whose position (or normal) is out of tolerance, or -1.
+int first_wrong(const frame& want, const frame& got, bool normal, float tol) {
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        const glm::vec3 a = normal ? want[i].normal : want[i].position,
+                        b = normal ? got[i].normal : got[i].position;
+        if (!(glm::length(a - b) <= tol)) return static_cast<int>(i);
+    }
     return -1;
 }
 
-struct mistake {
-    const char* diagnosis;
-    skinning_rule rule;
-};
+// The wrong rule that explains every position (or normal) the student's shader gave, if one does.
+std::optional<skinning_rule> rule_taken(const model& m, const std::vector<std::vector<bone_pose>>& globals,
+                                        const std::vector<frame>& got, const glm::mat4& model_matrix,
+                                        bool normal, float tol) {
+    const std::size_t ways = (normal ? normal_ways : point_ways).size(),
+                      places = (normal ? normal_model_places : point_model_places).size();
+    for (std::size_t w = 0; w < ways; ++w)
+        for (std::size_t k = 0; k < weighings.size(); ++k)
+            for (std::size_t p = 0; p < places; ++p) {
+                const skinning_rule rule{w, k, p};
+                if (rule.right()) continue; // known to be wrong: the caller asks only then
+                bool fits = true;
+                for (std::size_t f = 0; f < got.size() && fits; ++f)
+                    for (std::size_t i = 0; i < got[f].size() && fits; ++i) {
+                        const glm::vec3 want =
+                            skin_vertex(m.skin.vertices[i], globals[f], model_matrix, rule, normal);
+                        fits = glm::length(want - (normal ? got[f][i].normal : got[f][i].position)) <= tol;
+                    }
+                if (fits) return rule;
+            }
+    return std::nullopt;
+}
 
-const std::vector<mistake> known_mistakes{
-    {"translation applied to normals: a normal is a direction, so use only scale and rotation for it",
-     {.translate_normals = true}},
-    {"the model matrix is missing: apply `model` after the skeletal transforms", {.apply_model = false}},
-    {"the model matrix is applied in the wrong place: first the bones, then `model`", {.model_first = true}},
-    {"one bone only: the second bone in in_bone_id.y and the weights in in_bone_weight are not used",
-     {.one_bone = true}},
-    {"the weights are ignored: weigh each bone's result with in_bone_weight", {.equal_weights = true}},
-    {"the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + bone_translation",
-     {.ignore_scale = true}},
-};
+// The rule's wrong pieces in words, joined: "one bone only: ...".
+std::string rule_text(skinning_rule rule, bool normal) {
+    std::string text;
+    for (const char* piece :
+         {(normal ? normal_ways : point_ways)[rule.way].name, weighings[rule.weighing].name,
+          (normal ? normal_model_places : point_model_places)[rule.place].second})
+        if (*piece) text += (text.empty() ? "" : "; and ") + std::string(piece);
+    return text;
+}
+
+// One mistake that shows in positions and normals alike gets its one name.
+std::string shared_mistake(const skinning_rule& p, const skinning_rule& n) {
+    if (p.way == 1 && n.way == 0 && p.weighing == n.weighing && p.place == 0 && n.place == 0 &&
+        p.weighing == 0)
+        return "the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + "
+               "bone_translation";
+    if (p.way == 1 && n.way == 1 && p.weighing == 0 && n.weighing == 0 && p.place == 0 && n.place == 0)
+        return "the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + "
+               "bone_translation";
+    if (p.way == 0 && n.way == 0 && p.weighing == n.weighing && p.weighing != 0 && p.place == 0 &&
+        n.place == 0)
+        return weighings[p.weighing].name;
+    if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 1 && n.place == 1)
+        return point_model_places[1].second;
+    if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 2 && n.place == 0)
+        return point_model_places[2].second;
+    return {};
+}
 
 } // namespace
 
@@ -125,47 +227,76 @@ check_result check_stage3(const grading_context& context,
         return errored(result, reply, std::string("sent a malformed reply: ") + e.what());
     }
 
-    const float pos_tol = context.config.tolerance.vertex_position,
-                normal_tol = context.config.tolerance.vertex_normal;
-    for (std::size_t k = 0; k < expected.size(); ++k) {
-        const int v = first_wrong(expected[k], got[k], pos_tol, normal_tol);
-        if (v < 0) continue;
-        // The skeleton's shader passes the rest pose through `model`: the identity transforms' output.
-        const frame rest = skin_on_cpu(context.human, std::vector<bone_pose>(max_bones), model_matrix, {});
-        bool unskinned = true;
-        for (std::size_t j = 0; j < got.size() && unskinned; ++j)
-            unskinned = first_wrong(rest, got[j], pos_tol, normal_tol) < 0;
-        if (unskinned)
-            return failed(result, verdict::not_implemented,
-                          "not implemented yet: the vertices stay in the rest pose", {});
+    const float tol[2] = {context.config.tolerance.vertex_position, context.config.tolerance.vertex_normal};
+    const char* what[2] = {"position", "normal"};
+    // The first wrong vertex and its frame, for positions and for normals.
+    std::pair<int, std::size_t> wrong[2] = {{-1, 0}, {-1, 0}};
+    for (int part = 0; part < 2; ++part)
+        for (std::size_t k = 0; k < expected.size() && wrong[part].first < 0; ++k)
+            wrong[part] = {first_wrong(expected[k], got[k], part == 1, tol[part]), k};
+    if (wrong[0].first < 0 && wrong[1].first < 0) return passed(result);
 
-        std::string diagnosis = "the skinned vertices differ from the reference's";
-        for (const mistake& m : known_mistakes) {
-            bool matches = true;
-            for (std::size_t j = 0; j < got.size() && matches; ++j)
-                matches = first_wrong(skin_on_cpu(context.human, reference_globals[j], model_matrix, m.rule),
-                                      got[j], 10 * pos_tol, 10 * normal_tol) < 0;
-            if (matches) {
-                diagnosis = m.diagnosis;
-                break;
+    // The skeleton's shader passes the rest pose through `model`: the identity transforms' output.
+    const std::vector<bone_pose> identity(max_bones);
+    bool unskinned = true;
+    for (std::size_t j = 0; j < got.size() && unskinned; ++j)
+        for (std::size_t i = 0; i < vertices && unskinned; ++i)
+            for (int part = 0; part < 2 && unskinned; ++part) {
+                const glm::vec3 rest =
+                    skin_vertex(context.human.skin.vertices[i], identity, model_matrix, {}, part == 1);
+                unskinned =
+                    glm::length(rest - (part == 1 ? got[j][i].normal : got[j][i].position)) <= tol[part];
             }
-        }
-        const vertex& input = context.human.skin.vertices[v];
-        const std::string which =
-            k < 6 ? "poses[" + std::to_string(k) + "]" : "random pose " + std::to_string(k - 5);
-        return failed(
-            result, verdict::fail, diagnosis,
-            {"first wrong: vertex " + std::to_string(v) + " (bones " + std::to_string(input.bone_id[0]) +
-                 ", " + std::to_string(input.bone_id[1]) + ", weights " +
-                 std::to_string(input.bone_weight[0]) + "/255, " + std::to_string(input.bone_weight[1]) +
-                 "/255) in " + which,
-             "position: expected " + describe(expected[k][v].position) + ", got " +
-                 describe(got[k][v].position),
-             "normal: expected " + describe(expected[k][v].normal) + ", got " + describe(got[k][v].normal),
-             "tolerance: " + number(pos_tol) + " for positions, " + number(normal_tol) +
-                 " for unit normals"});
+    if (unskinned)
+        return failed(result, verdict::not_implemented,
+                      "not implemented yet: the vertices stay in the rest pose", {});
+
+    // Which way of skinning explains what the shader gave, for each part that is wrong.
+    std::optional<skinning_rule> rule[2];
+    for (int part = 0; part < 2; ++part)
+        rule[part] = wrong[part].first < 0 ? skinning_rule{}
+                                           : rule_taken(context.human, reference_globals, got, model_matrix,
+                                                        part == 1, 2 * tol[part]);
+    std::string diagnosis;
+    if (rule[0] && rule[1]) diagnosis = shared_mistake(*rule[0], *rule[1]);
+    if (diagnosis.empty()) {
+        const auto said = [&](int part) {
+            return rule[part] ? rule_text(*rule[part], part == 1)
+                              : std::string("they differ from the reference's");
+        };
+        if (wrong[0].first < 0)
+            diagnosis = "normals only (the positions are right): " + said(1);
+        else if (wrong[1].first < 0)
+            diagnosis = "positions only (the normals are right): " + said(0);
+        else
+            diagnosis = "positions: " + said(0) + "; normals: " + said(1);
     }
-    return passed(result);
+
+    std::vector<std::string> details;
+    for (int part = 0; part < 2; ++part) {
+        const auto [v, k] = wrong[part];
+        if (v < 0) continue;
+        const vertex& input = context.human.skin.vertices[v];
+        const std::string which = k < context.human.poses.size()
+                                      ? "poses[" + std::to_string(k) + "]"
+                                      : "random pose " + std::to_string(k - context.human.poses.size() + 1);
+        const glm::vec3 want = part == 1 ? expected[k][v].normal : expected[k][v].position,
+                        seen = part == 1 ? got[k][v].normal : got[k][v].position;
+        details.push_back(std::string("first wrong ") + what[part] + ": vertex " + std::to_string(v) +
+                          " (bones " + std::to_string(input.bone_id[0]) + ", " +
+                          std::to_string(input.bone_id[1]) + ", weights " +
+                          std::to_string(input.bone_weight[0]) + "/255, " +
+                          std::to_string(input.bone_weight[1]) + "/255) in " + which);
+        details.push_back(std::string(what[part]) + ": expected " + describe(want) + ", got " +
+                          describe(seen));
+    }
+    details.push_back("tolerance: " + number(tol[0]) + " for positions, " + number(tol[1]) +
+                      " for unit normals");
+    failed(result, verdict::fail, diagnosis, details);
+    // Positions carry most of the picture; normals only its shading.
+    result.points = result.max_points * ((wrong[0].first < 0 ? position_share : 0) +
+                                         (wrong[1].first < 0 ? 1 - position_share : 0));
+    return result;
 }
 
 } // namespace grader

@@ -5,6 +5,7 @@
 #include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -60,7 +61,177 @@ bool xyzw_order(const glm::quat& got, const glm::quat& sent, float tol) {
 
 // What the runner puts in every uniform before the student's upload (runner/bone_uniforms.hpp).
 bool untouched(const glm::quat& q) {
-    return q.w == -7.f && q.x == -7.f;
+    return q.w == -7.f && q.x == -7.f && q.y == -7.f && q.z == -7.f;
+}
+bool untouched(const glm::vec3& v) {
+    return v == glm::vec3(-7.f);
+}
+bool untouched(float v) {
+    return v == -7.f;
+}
+
+const char* array_names[3] = {"bone_rotation", "bone_translation", "bone_scale"};
+
+// "0..60", "5", "3, 9..12": the indices of a set, as ranges.
+std::string ranges(const std::vector<int>& indices) {
+    std::string text;
+    for (std::size_t i = 0; i < indices.size();) {
+        std::size_t j = i;
+        while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+        text += (text.empty() ? "" : ", ") + std::to_string(indices[i]) +
+                (j > i ? ".." + std::to_string(indices[j]) : std::string());
+        i = j + 1;
+    }
+    return text;
+}
+
+// The state of one element (a location, or one part of one bone's value).
+enum class element { right, missing, wrong };
+
+struct upload_state {
+    std::array<std::array<element, max_bones>, 3> location, value;
+    std::size_t count(element e) const {
+        std::size_t n = 0;
+        for (const auto* table : {&location, &value})
+            for (const auto& a : *table) n += static_cast<std::size_t>(std::count(a.begin(), a.end(), e));
+        return n;
+    }
+};
+
+std::vector<int> where(const std::array<element, max_bones>& a, element e) {
+    std::vector<int> indices;
+    for (int i = 0; i < max_bones; ++i)
+        if (a[i] == e) indices.push_back(i);
+    return indices;
+}
+
+// Why the locations are wrong, or empty when they are right.
+std::string location_diagnosis(const uniform_reply& r, const upload_state& state) {
+    for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < max_bones; ++i)
+            for (int b = 0; b < 3; ++b)
+                if (b != a && r.student[a][i] != -1 && r.student[a][i] == r.truth[b][i])
+                    return std::string("arrays swapped: the location of ") + array_names[b] + "[" +
+                           std::to_string(i) + "] is stored as " + array_names[a];
+    for (int a = 0; a < 3; ++a) {
+        bool shifted = true;
+        for (int i = 0; i + 1 < max_bones && shifted; ++i) shifted = r.student[a][i] == r.truth[a][i + 1];
+        if (shifted)
+            return std::string(
+                       "the locations are off by one: element i of the array must hold the location of \"") +
+                   array_names[a] + "[i]\", not of [i + 1]";
+    }
+    std::string text;
+    for (int a = 0; a < 3; ++a) {
+        const std::vector<int> missing = where(state.location[a], element::missing),
+                               wrong = where(state.location[a], element::wrong);
+        std::string said;
+        if (missing.size() == max_bones)
+            said = std::string("no location for any ") + array_names[a] + "[i]: the name must be exactly \"" +
+                   array_names[a] + "[0]\", \"" + array_names[a] + "[1]\", ...";
+        else if (!missing.empty())
+            said = std::string(array_names[a]) + "[" + ranges(missing) + "] not looked up (" +
+                   array_names[a] + "[" + ranges(where(state.location[a], element::right)) +
+                   "] are): look up all " + std::to_string(max_bones) +
+                   " elements, the shader's arrays have " + std::to_string(max_bones);
+        if (!wrong.empty())
+            said += (said.empty() ? "" : "; ") + std::string("wrong location for ") + array_names[a] + "[" +
+                    ranges(wrong) + "]";
+        if (!said.empty()) text += (text.empty() ? "" : "; ") + said;
+    }
+    return text;
+}
+
+// Why the values read back are wrong, or empty when they are right (or missing only because
+// their locations are).
+std::string value_diagnosis(const uniform_reply& r, const std::vector<bone_pose>& sent,
+                            const upload_state& state, float tol) {
+    // Bones whose every part was left alone although its location is right.
+    std::vector<int> skipped, uploaded;
+    for (int i = 0; i < max_bones; ++i) {
+        bool all_missing = true, any_missing = false;
+        for (int a = 0; a < 3; ++a) {
+            const bool m = state.value[a][i] == element::missing && state.location[a][i] == element::right;
+            all_missing &= m;
+            any_missing |= m;
+        }
+        if (all_missing)
+            skipped.push_back(i);
+        else if (!any_missing)
+            uploaded.push_back(i);
+    }
+    if (skipped.size() == max_bones)
+        return "nothing uploaded: call glUniform4f/3f/1f with the locations found";
+    std::string text;
+    if (!skipped.empty())
+        text = "bone " + ranges(skipped) + " not uploaded (bone " + ranges(uploaded) +
+               " is): upload every bone of bone_poses, from 0 to bone_poses.size() - 1";
+    for (int a = 0; a < 3; ++a) {
+        const std::vector<int> missing = where(state.value[a], element::missing);
+        std::vector<int> unexplained;
+        for (int i : missing)
+            if (state.location[a][i] == element::right &&
+                std::find(skipped.begin(), skipped.end(), i) == skipped.end())
+                unexplained.push_back(i);
+        if (unexplained.size() == max_bones - skipped.size() && !unexplained.empty())
+            text += (text.empty() ? "" : "; ") + std::string(array_names[a]) + " is never uploaded" +
+                    (a == 2 ? " (scale missing)" : "");
+        else if (!unexplained.empty())
+            text += (text.empty() ? "" : "; ") + std::string(array_names[a]) + "[" + ranges(unexplained) +
+                    "] not uploaded";
+    }
+    // Values that were uploaded, but wrong: look for the pattern.
+    bool rotation_wrong = false, translation_wrong = false, scale_wrong = false;
+    for (int i = 0; i < max_bones; ++i) {
+        rotation_wrong |= state.value[0][i] == element::wrong;
+        translation_wrong |= state.value[1][i] == element::wrong;
+        scale_wrong |= state.value[2][i] == element::wrong;
+    }
+    const auto every_wrong = [&](int a, auto fits) {
+        bool any = false;
+        for (int i = 0; i < max_bones; ++i) {
+            if (state.value[a][i] != element::wrong) continue;
+            any = true;
+            if (!fits(i)) return false;
+        }
+        return any;
+    };
+    // The value of another bone in element i: the index is off, or one bone goes everywhere.
+    for (int shift : {1, -1, 0}) {
+        const auto other = [&](int i) { return shift == 0 ? 0 : i + shift; };
+        const auto holds_other = [&](int i) {
+            const int j = other(i);
+            return j >= 0 && j < max_bones && j != i && matrix_difference(r.values[i], sent[j]) <= tol;
+        };
+        if ((rotation_wrong || translation_wrong || scale_wrong) && every_wrong(0, holds_other) &&
+            every_wrong(1, holds_other) && every_wrong(2, holds_other)) {
+            const std::string said =
+                shift == 0 ? "every element gets the transform of bone 0: element i must get bone_poses[i]"
+                           : std::string("the bone index is off by one: element i gets bone_poses[i ") +
+                                 (shift > 0 ? "+" : "-") + " 1], it must get bone_poses[i]";
+            return text + (text.empty() ? "" : "; ") + said;
+        }
+    }
+    if (rotation_wrong) {
+        const auto xyzw = [&](int i) { return xyzw_order(r.values[i].rotation, sent[i].rotation, tol); };
+        const auto conjugate = [&](int i) {
+            return same_rotation(r.values[i].rotation, glm::conjugate(sent[i].rotation), tol);
+        };
+        std::string said = "the rotation read back differs from the one uploaded";
+        if (every_wrong(0, xyzw))
+            said = "quaternion sent as (x, y, z, w): the shader expects (w, x, y, z), so pass q.w, q.x, q.y, "
+                   "q.z";
+        else if (every_wrong(0, conjugate))
+            said = "the rotation is sent inverted (w, -x, -y, -z): pass q.w, q.x, q.y, q.z as they are";
+        text += (text.empty() ? "" : "; ") + said;
+    }
+    if (translation_wrong)
+        text += (text.empty() ? "" : "; ") +
+                std::string("the translation is wrong: bone_translation[i] gets the translation of bone i");
+    if (scale_wrong)
+        text += (text.empty() ? "" : "; ") +
+                std::string("the scale is wrong: bone_scale[i] gets the scale of bone i");
+    return text;
 }
 
 } // namespace
@@ -79,61 +250,66 @@ check_result check_stage2(const grading_context& context) {
         return errored(result, reply, std::string("sent a malformed reply: ") + e.what());
     }
     const float tol = context.config.tolerance.uniform_value;
-    const char* names[3] = {"bone_rotation", "bone_translation", "bone_scale"};
 
-    bool nothing = true;
-    for (const table& t : r.student)
-        for (int location : t) nothing &= location == -1;
-    for (const bone_pose& v : r.values) nothing &= untouched(v.rotation) && v.scale == -7.f;
-    if (nothing) return failed(result, verdict::not_implemented, "not implemented yet", {});
-
-    // Locations first: a swapped or misspelt array shows here, before any value.
+    upload_state state;
     for (int a = 0; a < 3; ++a)
         for (int i = 0; i < max_bones; ++i) {
-            if (r.student[a][i] == r.truth[a][i]) continue;
-            std::string diagnosis =
-                std::string("wrong location for ") + names[a] + "[" + std::to_string(i) + "]";
-            for (int b = 0; b < 3; ++b)
-                if (b != a && r.student[a][i] == r.truth[b][i] && r.student[a][i] != -1)
-                    diagnosis = std::string("arrays swapped: the location of ") + names[b] + "[" +
-                                std::to_string(i) + "] is stored as " + names[a];
-            if (r.student[a][i] == -1)
-                diagnosis = std::string("no location for ") + names[a] + "[" + std::to_string(i) +
-                            "]: the name must be exactly \"" + names[a] + "[" + std::to_string(i) + "]\"";
-            return failed(result, verdict::fail, diagnosis,
-                          {"expected location " + std::to_string(r.truth[a][i]) + ", got " +
-                           std::to_string(r.student[a][i])});
+            const int got = r.student[a][i];
+            state.location[a][i] = got == r.truth[a][i] ? element::right
+                                   : got == -1          ? element::missing
+                                                        : element::wrong;
         }
-
     for (int i = 0; i < max_bones; ++i) {
         const bone_pose& got = r.values[i];
         const bone_pose& want = sent[i];
-        const bool rotation_ok = same_rotation(got.rotation, want.rotation, tol);
-        const bool translation_ok = glm::length(got.translation - want.translation) <= tol;
-        const bool scale_ok = near(got.scale, want.scale, tol);
-        if (rotation_ok && translation_ok && scale_ok) continue;
-        std::vector<std::string> details{"first wrong: bone " + std::to_string(i) + " of " +
-                                         std::to_string(max_bones) + " sent"};
-        for (const std::string& line : describe_difference(want, got, tol)) details.push_back(line);
-        std::string diagnosis = "the values read back differ from the transforms uploaded";
-        if (untouched(got.rotation) && got.scale == -7.f && i > 0)
-            diagnosis = "only some bones uploaded: bones 0.." + std::to_string(i - 1) + " are set, bone " +
-                        std::to_string(i) + " is not; upload every bone of bone_poses";
-        else if (untouched(got.rotation) && got.scale == -7.f)
-            diagnosis = "nothing uploaded: call glUniform4f/3f/1f with the locations found";
-        else if (!rotation_ok && xyzw_order(got.rotation, want.rotation, tol))
-            diagnosis = "quaternion sent as (x, y, z, w): the shader expects (w, x, y, z), so pass q.w, q.x, "
-                        "q.y, q.z";
-        else if (rotation_ok && translation_ok && got.scale == -7.f)
-            diagnosis = "scale missing: bone_scale is never uploaded";
-        else if (got.translation == glm::vec3(-7.f) && got.scale == -7.f)
-            diagnosis =
-                "arrays swapped or missing: neither bone_translation nor bone_scale holds what was uploaded";
-        else if (!translation_ok && rotation_ok && scale_ok)
-            diagnosis = "the translation is wrong: bone_translation[i] gets the translation of bone i";
-        return failed(result, verdict::fail, diagnosis, details);
+        state.value[0][i] = untouched(got.rotation)                           ? element::missing
+                            : same_rotation(got.rotation, want.rotation, tol) ? element::right
+                                                                              : element::wrong;
+        state.value[1][i] = untouched(got.translation)                               ? element::missing
+                            : glm::length(got.translation - want.translation) <= tol ? element::right
+                                                                                     : element::wrong;
+        state.value[2][i] = untouched(got.scale)               ? element::missing
+                            : near(got.scale, want.scale, tol) ? element::right
+                                                               : element::wrong;
     }
-    return passed(result);
+    const std::size_t all = 2 * 3 * max_bones;
+    if (state.count(element::right) == all) return passed(result);
+    bool nothing = true;
+    for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < max_bones; ++i)
+            nothing &= state.location[a][i] == element::missing && state.value[a][i] == element::missing;
+    if (nothing) return failed(result, verdict::not_implemented, "not implemented yet", {});
+
+    std::string diagnosis = location_diagnosis(r, state);
+    const std::string values = value_diagnosis(r, sent, state, tol);
+    if (!values.empty()) diagnosis += (diagnosis.empty() ? "" : "; and ") + values;
+
+    std::vector<std::string> details;
+    for (int a = 0; a < 3 && details.empty(); ++a)
+        for (int i = 0; i < max_bones; ++i)
+            if (state.location[a][i] != element::right) {
+                details.push_back("first wrong location: " + std::string(array_names[a]) + "[" +
+                                  std::to_string(i) + "]: expected " + std::to_string(r.truth[a][i]) +
+                                  ", got " + std::to_string(r.student[a][i]));
+                break;
+            }
+    for (int i = 0; i < max_bones; ++i) {
+        if (state.value[0][i] == element::right && state.value[1][i] == element::right &&
+            state.value[2][i] == element::right)
+            continue;
+        details.push_back("first wrong value: bone " + std::to_string(i) + " of " +
+                          std::to_string(max_bones) + " sent");
+        const std::vector<std::string> lines = describe_difference(sent[i], r.values[i], tol);
+        details.insert(details.end(), lines.begin(), lines.end());
+        break;
+    }
+    failed(result, verdict::fail, diagnosis, details);
+    // Work left undone (elements not looked up, bones not uploaded) costs its share; a wrong value
+    // or location costs the stage.
+    if (state.count(element::wrong) == 0)
+        result.points =
+            result.max_points * static_cast<double>(state.count(element::right)) / static_cast<double>(all);
+    return result;
 }
 
 } // namespace grader

@@ -100,6 +100,13 @@ TEST_F(HeadlessRender, RendersTheSixStaticPoses) {
     EXPECT_NE(bytes(dir / "pose_0.png"), bytes(dir / "pose_1.png"));
 }
 
+// --pose is checked against the model's own pose count, before any window opens.
+TEST(BadFiles, PoseBeyondTheModelsLastExitsWithOne) {
+    const auto r = run_program(quoted(REFERENCE_PROGRAM) + " --pose 6");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("--pose 6: the model has 6 poses, 0 to 5"), std::string::npos) << r.output;
+}
+
 struct bad_command {
     std::string arguments, message;
 };
@@ -119,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(Flags, WrongUse,
                                          bad_command{"--render 1,x", "'x' is not a number"},
                                          bad_command{"--render 1 --size 64", "not WIDTHxHEIGHT"},
                                          bad_command{"--render 1 --size 0x64", "from 16 to 8192"},
-                                         bad_command{"--pose 9", "from 0 to 5"},
+                                         bad_command{"--pose -1", "from 0 to 1000"},
                                          bad_command{"--render 1 --frames 3", "are for the window"}));
 
 TEST(BadFiles, MissingShaderIsNamedAndExitsWithOne) {

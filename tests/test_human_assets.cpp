@@ -32,10 +32,11 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path committed = fs::path(SKINNING_SOURCE_DIR) / "assets" / "human";
+constexpr int committed_pose_count = 6; // the dance of assets/human
 
 std::vector<std::string> asset_files() {
     std::vector<std::string> names{asset_format::mesh_file, asset_format::skeleton_file};
-    for (int i = 0; i < asset_format::pose_count; ++i) names.push_back(asset_format::pose_file(i));
+    for (int i = 0; i < committed_pose_count; ++i) names.push_back(asset_format::pose_file(i));
     return names;
 }
 
@@ -95,7 +96,7 @@ bool finite(const glm::vec3& v) {
 }
 
 int next_pose(int i) {
-    return (i + 1) % asset_format::pose_count;
+    return (i + 1) % committed_pose_count;
 }
 
 TEST(HumanAssets, GeneratorReproducesTheCommittedFilesByteForByte) {
@@ -261,7 +262,7 @@ TEST(HumanAssets, EveryVertexHasTwoNearbyRelatedBonesWeighingExactly255) {
 
 TEST(HumanAssets, SixPosesOfUnitQuaternionsForEveryBone) {
     const model& m = assets();
-    ASSERT_EQ(static_cast<std::size_t>(asset_format::pose_count), m.poses.size());
+    ASSERT_EQ(static_cast<std::size_t>(committed_pose_count), m.poses.size());
     for (std::size_t p = 0; p < m.poses.size(); ++p) {
         ASSERT_EQ(m.bones.size(), m.poses[p].size()) << "pose " << p;
         for (std::size_t b = 0; b < m.poses[p].size(); ++b) {
@@ -278,10 +279,10 @@ TEST(HumanAssets, SixPosesOfUnitQuaternionsForEveryBone) {
 // without the shortest-path sign check, a root that is not copied.
 TEST(HumanAssets, PosesExerciseScaleLargeTurnsSignFlipsAndTheRoot) {
     const model& m = assets();
-    ASSERT_EQ(static_cast<std::size_t>(asset_format::pose_count), m.poses.size());
+    ASSERT_EQ(static_cast<std::size_t>(committed_pose_count), m.poses.size());
     bool scaled = false, negative_dot = false;
     double largest_turn = 0.0;
-    for (int p = 0; p < asset_format::pose_count; ++p) {
+    for (int p = 0; p < committed_pose_count; ++p) {
         const pose& a = m.poses[static_cast<std::size_t>(p)];
         const pose& b = m.poses[static_cast<std::size_t>(next_pose(p))];
         for (std::size_t i = 0; i < a.size(); ++i) {
@@ -295,8 +296,8 @@ TEST(HumanAssets, PosesExerciseScaleLargeTurnsSignFlipsAndTheRoot) {
     EXPECT_TRUE(negative_dot) << "no consecutive poses store quaternions with a negative dot product";
 
     double root_moves = 0.0, root_turns = 0.0;
-    for (int p = 0; p < asset_format::pose_count; ++p)
-        for (int q = 0; q < asset_format::pose_count; ++q) {
+    for (int p = 0; p < committed_pose_count; ++p)
+        for (int q = 0; q < committed_pose_count; ++q) {
             const bone_pose& a = m.poses[static_cast<std::size_t>(p)][0];
             const bone_pose& b = m.poses[static_cast<std::size_t>(q)][0];
             root_moves =
@@ -327,7 +328,7 @@ TEST(HumanAssets, ChildJointsStayAttachedToTheirParentsInEveryPose) {
 // made so that this stays small; a pose swinging a limb far would tear it off mid-way.
 TEST(HumanAssets, JointsStayNearlyAttachedHalfwayBetweenPoses) {
     const model& m = assets();
-    for (int p = 0; p < asset_format::pose_count; ++p) {
+    for (int p = 0; p < committed_pose_count; ++p) {
         const pose& a = m.poses[static_cast<std::size_t>(p)];
         const pose& b = m.poses[static_cast<std::size_t>(next_pose(p))];
         pose halfway(a.size());

@@ -168,7 +168,7 @@ TEST(Loader, ReadsTheCourseLayoutWrittenByHand) {
 constexpr int bone_count = 3;
 constexpr int vertex_count = 4;
 
-model small_model() {
+model small_model(int pose_count = 6) {
     model m;
     m.bones = {
         {-1, {0.f, 0.f, 0.f}, {1.f, 0.f, 0.f, 0.f}},
@@ -186,7 +186,7 @@ model small_model() {
         m.skin.vertices.push_back(v);
     }
     m.skin.indices = {0, 1, 2, 2, 3, 0};
-    for (int p = 0; p < asset_format::pose_count; ++p) {
+    for (int p = 0; p < pose_count; ++p) {
         pose ps;
         for (int b = 0; b < bone_count; ++b) {
             bone_pose bp;
@@ -230,6 +230,48 @@ TEST(Loader, RoundTripThroughSaveModel) {
     temp_folder dir;
     const model original = small_model();
     fw::save_model(dir.path, original);
+    expect_equal(fw::load_model(dir.path), original);
+}
+
+// --- how many poses, and the file names ---
+
+TEST(Loader, ReadsEveryPoseThereIs) {
+    for (const int count : {8, 1}) {
+        SCOPED_TRACE(std::to_string(count) + " poses");
+        temp_folder dir;
+        const model original = small_model(count);
+        fw::save_model(dir.path, original);
+        const model loaded = fw::load_model(dir.path);
+        EXPECT_EQ(loaded.poses.size(), static_cast<std::size_t>(count));
+        expect_equal(loaded, original);
+        EXPECT_EQ(fw::find_model_files(dir.path).poses.size(), static_cast<std::size_t>(count));
+    }
+}
+
+// A missing number ends the list: the poses after it are not read (assets/FORMAT.md).
+TEST(Loader, AGapInThePoseNumbersEndsThePoses) {
+    temp_folder dir;
+    const model original = small_model(8);
+    fw::save_model(dir.path, original);
+    fs::remove(dir.path / "pose_3.bin");
+    const model loaded = fw::load_model(dir.path);
+    ASSERT_EQ(loaded.poses.size(), 3u);
+    EXPECT_EQ(loaded.poses[2][1].translation, original.poses[2][1].translation);
+}
+
+TEST(Loader, ReadsTheCourse2021FileNames) {
+    temp_folder dir;
+    const model original = small_model();
+    fw::save_model(dir.path, original);
+    fs::rename(dir.path / "mesh.bin", dir.path / "human.bin");
+    fs::rename(dir.path / "skeleton.bin", dir.path / "bones.bin");
+    expect_equal(fw::load_model(dir.path), original);
+    const fw::model_files files = fw::find_model_files(dir.path);
+    EXPECT_EQ(files.mesh, dir.path / "human.bin");
+    EXPECT_EQ(files.skeleton, dir.path / "bones.bin");
+
+    // One file under each scheme's name is not ambiguous.
+    fs::rename(dir.path / "bones.bin", dir.path / "skeleton.bin");
     expect_equal(fw::load_model(dir.path), original);
 }
 
@@ -320,9 +362,36 @@ TEST_F(LoaderRejects, MissingMeshFile) {
     EXPECT_THAT(load_error(), HasSubstr(mesh_file().string() + ": file not found"));
 }
 
-TEST_F(LoaderRejects, MissingPoseFile) {
-    fs::remove(pose_file(5));
-    EXPECT_THAT(load_error(), HasSubstr(pose_file(5).string() + ": file not found"));
+TEST_F(LoaderRejects, NoPoseAtAll) {
+    for (int i = 0; i < 6; ++i) fs::remove(pose_file(i));
+    EXPECT_EQ(load_error(), dir.path.string() +
+                                ": no poses: pose_0.bin not found (a model needs pose_0.bin, pose_1.bin, ... "
+                                "numbered from 0)");
+}
+
+// pose_1.bin .. pose_5.bin without pose_0.bin are not poses 0 to 4 renumbered: the list starts at 0.
+TEST_F(LoaderRejects, PosesThatDoNotStartAtZero) {
+    fs::remove(pose_file(0));
+    EXPECT_THAT(load_error(), HasSubstr(": no poses: pose_0.bin not found"));
+}
+
+TEST_F(LoaderRejects, BothNamesOfTheMesh) {
+    fs::copy_file(mesh_file(), file("human.bin"));
+    EXPECT_EQ(load_error(), dir.path.string() +
+                                ": both mesh.bin and human.bin (the course's 2021 name of the same file) are "
+                                "there; it is ambiguous which to read: keep one of them");
+}
+
+TEST_F(LoaderRejects, BothNamesOfTheSkeleton) {
+    fs::copy_file(skeleton_file(), file("bones.bin"));
+    EXPECT_THAT(load_error(), HasSubstr(dir.path.string() + ": both skeleton.bin and bones.bin "));
+}
+
+// A bad file under the 2021 name is named by that name.
+TEST_F(LoaderRejects, BrokenFileUnderThe2021Name) {
+    fs::rename(skeleton_file(), file("bones.bin"));
+    resize(file("bones.bin"), 99);
+    EXPECT_THAT(load_error(), HasSubstr(file("bones.bin").string() + ": truncated: 3 bones need 100 bytes"));
 }
 
 TEST_F(LoaderRejects, UnreadableFile) {
@@ -650,9 +719,9 @@ TEST(Loader, InMemoryFunctionsMatchTheFileFunctions) {
     model m;
     m.bones = fw::parse_skeleton(read_file(dir.path / "skeleton.bin"), "skeleton.bin");
     m.skin = fw::parse_mesh(read_file(dir.path / "mesh.bin"), "mesh.bin", bone_count);
-    for (int i = 0; i < asset_format::pose_count; ++i)
-        m.poses.push_back(
-            fw::parse_pose(read_file(dir.path / asset_format::pose_file(i)), "pose", bone_count));
+    for (std::size_t i = 0; i < original.poses.size(); ++i)
+        m.poses.push_back(fw::parse_pose(read_file(dir.path / asset_format::pose_file(static_cast<int>(i))),
+                                         "pose", bone_count));
     expect_equal(m, original);
 
     EXPECT_THROW(fw::parse_mesh(read_file(dir.path / "mesh.bin"), "mesh.bin", 0), std::invalid_argument);

@@ -62,7 +62,8 @@ app_options parse_options(const std::vector<std::string>& args) {
         else if (flag == "--out")
             options.out_dir = value();
         else if (flag == "--pose")
-            options.pose = parse_int(value(), flag, 0, 5);
+            options.pose =
+                parse_int(value(), flag, 0, 1000); // the model's count is checked once it is loaded
         else if (flag == "--frames")
             options.frames = parse_int(value(), flag, 1, 1000000);
         else if (flag == "--screenshot")
@@ -89,21 +90,23 @@ std::string usage(const std::string& program) {
 
 With no options: open a window and play the animation.
 Window keys: mouse drag or arrow keys orbit, scroll or +/- zoom, space pause, , and . step the time,
-1-6 show static pose poses[0]..poses[5], 0 back to the animation, S skeleton, W wireframe, Esc quit.
+1-9 show static pose poses[0]..poses[8] (as many as the model has), 0 back to the animation,
+S skeleton, W wireframe, Esc quit.
 
 Headless (OSMesa, no display needed):
   --render T1,T2,...   render these times to PNG files (time 1.5 = halfway from poses[1] to poses[2])
-  --render-poses       render the six static poses (stage 1 only) to PNG files
+  --render-poses       render each of the model's static poses (stage 1 only) to PNG files
   --size WxH           image size (default 512x512)
   --out DIR            output folder (default renders)
 Window:
-  --pose K             start on static pose poses[K] (0-5)
+  --pose K             start on static pose poses[K] (0 to the model's last pose)
   --frames N           render N frames, then exit
   --screenshot FILE    save the last frame to FILE (PNG)
 Both:
   --skeleton           draw the skeleton over the mesh
   --wireframe          draw the mesh as wireframe
-  --assets DIR         the model's folder (default: the project's assets/human)
+  --assets DIR         the model's folder (default: the project's assets/human): skeleton.bin or
+                       bones.bin, mesh.bin or human.bin, pose_0.bin, pose_1.bin, ... (assets/FORMAT.md)
   --shader FILE        the skinning vertex shader (default: this program's own)
   --help               this text
 )";

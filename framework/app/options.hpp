@@ -16,7 +16,7 @@ struct app_options {
     int width = 512, height = 512;             // --size WxH
     std::filesystem::path out_dir = "renders"; // --out DIR
 
-    // Window: --pose K starts on static pose poses[K] (0..5); --frames N exits after N frames;
+    // Window: --pose K starts on static pose poses[K] (checked against the model once loaded); --frames N exits after N frames;
     // --screenshot FILE saves the last frame.
     std::optional<int> pose;
     std::optional<int> frames;

@@ -20,7 +20,8 @@ struct view_state {
     draw_options draw;
     double time = 0.0;
     bool paused = false;
-    int static_pose = -1; // -1: the animation; 0..5: poses[k] alone (stage 1)
+    int static_pose = -1; // -1: the animation; k: poses[k] alone (stage 1)
+    int pose_count = 0;   // of the model: keys past its last pose do nothing
     bool dragging = false;
     double last_x = 0.0, last_y = 0.0;
 };
@@ -76,7 +77,8 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         s.static_pose = -1;
         break;
     default:
-        if (key >= GLFW_KEY_1 && key <= GLFW_KEY_6) s.static_pose = key - GLFW_KEY_1;
+        if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && key - GLFW_KEY_1 < s.pose_count)
+            s.static_pose = key - GLFW_KEY_1;
     }
 }
 
@@ -138,11 +140,17 @@ image read_window(int width, int height) {
 } // namespace
 
 int run_window(const model& m, const app_options& options, const std::string& title) {
+    // Before the window opens, so that the mistake is told even without a display.
+    if (options.pose && *options.pose >= static_cast<int>(m.poses.size()))
+        throw std::runtime_error("--pose " + std::to_string(*options.pose) + ": the model has " +
+                                 std::to_string(m.poses.size()) + " poses, 0 to " +
+                                 std::to_string(m.poses.size() - 1));
     glfw_window window(title);
     scene_renderer renderer(m, options.vertex_shader, options.shader_dir);
 
     view_state state;
     state.draw = {options.skeleton, options.wireframe};
+    state.pose_count = static_cast<int>(m.poses.size());
     state.static_pose = options.pose.value_or(-1);
     glfwSetWindowUserPointer(window.handle, &state);
     glfwSetKeyCallback(window.handle, on_key);

@@ -18,9 +18,12 @@ inline constexpr std::size_t pose_record_size =
 
 inline constexpr const char* mesh_file = "mesh.bin";
 inline constexpr const char* skeleton_file = "skeleton.bin";
+// The course's 2021 starter code named the same two files so; a folder may use either name of each.
+inline constexpr const char* mesh_file_2021 = "human.bin";
+inline constexpr const char* skeleton_file_2021 = "bones.bin";
+// A model has as many poses as there are files pose_0.bin, pose_1.bin, ... numbered on from 0.
 inline std::string pose_file(int index) {
     return "pose_" + std::to_string(index) + ".bin";
 }
-inline constexpr int pose_count = 6;
 
 } // namespace asset_format

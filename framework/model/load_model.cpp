@@ -330,16 +330,51 @@ pose load_pose(const std::filesystem::path& file, int bone_count) {
     return parse_pose(read_bytes(file), file.string(), bone_count);
 }
 
-model load_model(const std::filesystem::path& folder) {
+namespace {
+
+// Any entry counts, a dangling link or a folder too: reading it then says what is wrong with it,
+// rather than the name silently not counting.
+bool entry_exists(const std::filesystem::path& path) {
+    std::error_code error;
+    return std::filesystem::exists(std::filesystem::symlink_status(path, error));
+}
+
+// Our name of a file or the course's 2021 one, whichever is there (ours when neither is, so that
+// the message names the file this project writes). Both would leave it to chance which is read.
+std::filesystem::path one_of(const std::filesystem::path& folder, const char* ours, const char* course_2021) {
+    const bool has_ours = entry_exists(folder / ours);
+    const bool has_2021 = entry_exists(folder / course_2021);
+    if (has_ours && has_2021)
+        throw asset_error(folder.string() + ": both " + ours + " and " + course_2021 +
+                          " (the course's 2021 name of the same file) are there; it is ambiguous which "
+                          "to read: keep one of them");
+    return folder / (has_2021 ? course_2021 : ours);
+}
+
+} // namespace
+
+model_files find_model_files(const std::filesystem::path& folder) {
     std::error_code error;
     if (!std::filesystem::is_directory(folder, error))
         throw asset_error(folder.string() + ": model folder not found (or not a folder)");
+    model_files files;
+    files.skeleton = one_of(folder, asset_format::skeleton_file, asset_format::skeleton_file_2021);
+    files.mesh = one_of(folder, asset_format::mesh_file, asset_format::mesh_file_2021);
+    for (int i = 0; entry_exists(folder / asset_format::pose_file(i)); ++i)
+        files.poses.push_back(folder / asset_format::pose_file(i));
+    if (files.poses.empty())
+        throw asset_error(folder.string() + ": no poses: " + asset_format::pose_file(0) +
+                          " not found (a model needs pose_0.bin, pose_1.bin, ... numbered from 0)");
+    return files;
+}
+
+model load_model(const std::filesystem::path& folder) {
+    const model_files files = find_model_files(folder);
     model m;
-    m.bones = load_skeleton(folder / asset_format::skeleton_file);
+    m.bones = load_skeleton(files.skeleton);
     const int bone_count = static_cast<int>(m.bones.size());
-    m.skin = load_mesh(folder / asset_format::mesh_file, bone_count);
-    for (int i = 0; i < asset_format::pose_count; ++i)
-        m.poses.push_back(load_pose(folder / asset_format::pose_file(i), bone_count));
+    m.skin = load_mesh(files.mesh, bone_count);
+    for (const std::filesystem::path& file : files.poses) m.poses.push_back(load_pose(file, bone_count));
     return m;
 }
 

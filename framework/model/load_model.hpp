@@ -35,7 +35,18 @@ std::vector<bone> parse_skeleton(std::string_view bytes, const std::string& name
 mesh parse_mesh(std::string_view bytes, const std::string& name, int bone_count);
 pose parse_pose(std::string_view bytes, const std::string& name, int bone_count);
 
-// skeleton.bin, mesh.bin and pose_0.bin .. pose_5.bin from `folder` (names in asset_format.hpp).
+// The files of the model in `folder` (names in asset_format.hpp, rules in assets/FORMAT.md): the
+// skeleton and the mesh under our name or the course's 2021 one (human.bin, bones.bin), and the
+// poses pose_0.bin, pose_1.bin, ... up to the first number missing. Only looks at the names: throws
+// asset_error naming the folder when it is not a folder, when it holds both names of one file, or
+// when it has no pose_0.bin.
+struct model_files {
+    std::filesystem::path skeleton, mesh;
+    std::vector<std::filesystem::path> poses; // at least one
+};
+model_files find_model_files(const std::filesystem::path& folder);
+
+// Reads and checks every file that find_model_files names.
 model load_model(const std::filesystem::path& folder);
 
 } // namespace fw

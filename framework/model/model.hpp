@@ -34,5 +34,5 @@ using pose = std::vector<bone_pose>;
 struct model {
     mesh skin;
     std::vector<bone> bones; // topologically sorted: a parent comes before its children
-    std::vector<pose> poses; // the course's data has six
+    std::vector<pose> poses; // at least one; the course's data has six
 };

@@ -107,6 +107,32 @@ TEST(BadFiles, PoseBeyondTheModelsLastExitsWithOne) {
     EXPECT_NE(r.output.find("--pose 6: the model has 6 poses, 0 to 5"), std::string::npos) << r.output;
 }
 
+// Another model through --assets: every one of its poses is drawn, whole and inside the default
+// camera's frame, also when its files have the course's 2021 names.
+TEST_F(HeadlessRender, RendersEveryPoseOfAnotherModelInsideTheFrame) {
+    const fs::path model = dir / "model";
+    fs::create_directories(model);
+    for (const auto& entry : fs::directory_iterator(fs::path(SKINNING_SOURCE_DIR) / "assets/short_human")) {
+        const std::string name = entry.path().filename().string();
+        const std::string renamed = name == "mesh.bin"       ? "human.bin"
+                                    : name == "skeleton.bin" ? "bones.bin"
+                                                             : name;
+        fs::copy_file(entry.path(), model / renamed);
+    }
+    const auto r = run_program(quoted(REFERENCE_PROGRAM) + " --render-poses --size 128x128 --assets " +
+                               quoted(model.string()) + " --out " + quoted(dir.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (int k = 0; k < 8; ++k) {
+        SCOPED_TRACE("pose " + std::to_string(k));
+        const fs::path file = dir / ("pose_" + std::to_string(k) + ".png");
+        ASSERT_TRUE(fs::exists(file));
+        const auto c = test_support::figure_coverage(fw::read_image(file));
+        EXPECT_GT(c.pixels, 128 * 128 / 40);
+        EXPECT_TRUE(c.min_x > 0 && c.min_y > 0 && c.max_x < 127 && c.max_y < 127) << "touches an edge";
+    }
+    EXPECT_FALSE(fs::exists(dir / "pose_8.png"));
+}
+
 struct bad_command {
     std::string arguments, message;
 };

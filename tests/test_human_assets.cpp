@@ -1,11 +1,13 @@
-// assets/human: the committed files are exactly what tools/make_human generates, and they have what
-// the assignment's stages need (a closed, outward-wound skin; sorted bones; two weights summing to 255;
-// six looping poses with scale, a large turn and a quaternion sign flip; joints that stay attached).
+// assets/human and assets/short_human: the committed files are exactly what tools/make_human
+// generates, and they have what the assignment's stages need (a closed, outward-wound skin; sorted bones;
+// two weights summing to 255; looping poses with scale, a large turn and a quaternion sign flip; joints
+// that stay attached). Every test runs on both models; what differs between them is in model_case.
 
 #include "make_human.hpp"
 
 #include "body_sdf.hpp"
 #include "skeleton.hpp"
+#include "support/files.hpp"
 
 #include "math/bone_pose.hpp"
 #include "model/asset_format.hpp"
@@ -15,15 +17,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -31,47 +28,47 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path committed = fs::path(SKINNING_SOURCE_DIR) / "assets" / "human";
-constexpr int committed_pose_count = 6; // the dance of assets/human
-
-std::vector<std::string> asset_files() {
-    std::vector<std::string> names{asset_format::mesh_file, asset_format::skeleton_file};
-    for (int i = 0; i < committed_pose_count; ++i) names.push_back(asset_format::pose_file(i));
-    return names;
-}
-
-std::string read_bytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// A fresh folder under the system's temporary directory, removed with everything in it at the end.
-class temp_folder {
-  public:
-    temp_folder() {
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        for (int attempt = 0;; ++attempt) {
-            path_ = fs::temp_directory_path() / ("test_human_assets_" + std::to_string(::getpid()) + "_" +
-                                                 std::to_string(stamp) + "_" + std::to_string(attempt));
-            if (fs::create_directory(path_)) break;
-        }
-    }
-    ~temp_folder() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    temp_folder(const temp_folder&) = delete;
-    temp_folder& operator=(const temp_folder&) = delete;
-    const fs::path& path() const { return path_; }
-
-  private:
-    fs::path path_;
+// What one committed model is and what is expected of it.
+struct model_case {
+    std::string name;   // the folder under assets/, and the test's name
+    std::string option; // make_human's option that writes it
+    human::body_plan plan;
+    int bones, poses;
+    std::size_t min_vertices, max_vertices;
+    float height, span; // fingertip to fingertip
+    float head_from;    // the height from which on only the head is
+    double min_volume, max_volume;
+    bool breadth_first; // the bones' numbering (else depth first, as built)
 };
 
-const model& assets() {
-    static const model m = fw::load_model(committed);
-    return m;
+std::ostream& operator<<(std::ostream& out, const model_case& c) {
+    return out << c.name;
 }
+
+// A person of about 65 kg is 0.065 cubic metres; the short one is smaller.
+const std::vector<model_case> cases{
+    {"human", "", human::standard_plan(), 51, 6, 10000, 30000, 1.76f, 1.6f, 1.55f, 0.04, 0.09, false},
+    {"short_human", "--variant ", human::short_plan(), 55, 8, 3000, 12000, 1.48f, 1.35f, 1.28f, 0.035, 0.08,
+     true},
+};
+
+fs::path folder_of(const model_case& c) {
+    return fs::path(SKINNING_SOURCE_DIR) / "assets" / c.name;
+}
+
+// Loaded once per model for all the tests.
+const model& assets_of(const model_case& c) {
+    static std::map<std::string, model> loaded;
+    auto found = loaded.find(c.name);
+    if (found == loaded.end()) found = loaded.emplace(c.name, fw::load_model(folder_of(c))).first;
+    return found->second;
+}
+
+class Assets : public testing::TestWithParam<model_case> {
+  protected:
+    const model_case& expected() const { return GetParam(); }
+    const model& assets() const { return assets_of(GetParam()); }
+};
 
 // Global transforms as the slides compute them: root copied, every other bone parent * local.
 std::vector<bone_pose> global_transforms(const model& m, const pose& p) {
@@ -95,40 +92,50 @@ bool finite(const glm::vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-int next_pose(int i) {
-    return (i + 1) % committed_pose_count;
+int next_pose(const model& m, int i) {
+    return (i + 1) % static_cast<int>(m.poses.size());
 }
 
-TEST(HumanAssets, GeneratorReproducesTheCommittedFilesByteForByte) {
-    temp_folder folder;
-    fw::save_model(folder.path(), make_human());
-    for (const std::string& name : asset_files()) {
+TEST_P(Assets, GeneratorReproducesTheCommittedFilesByteForByte) {
+    const test_support::temp_folder folder("test_human_assets");
+    fw::save_model(folder.path, make_human(expected().plan));
+    const std::string rerun = "rerun make_human " + expected().option + "assets/" + expected().name;
+    const fw::model_files written = fw::find_model_files(folder.path);
+    EXPECT_EQ(static_cast<std::size_t>(expected().poses), written.poses.size());
+    std::vector<fs::path> files{written.mesh, written.skeleton};
+    files.insert(files.end(), written.poses.begin(), written.poses.end());
+    for (const fs::path& file : files) {
+        const std::string name = file.filename().string();
         SCOPED_TRACE(name);
-        const std::string generated = read_bytes(folder.path() / name);
-        const std::string stored = read_bytes(committed / name);
+        const std::string generated = test_support::read_file(file);
+        const std::string stored = test_support::read_file(folder_of(expected()) / name);
         ASSERT_FALSE(generated.empty()) << "the generator wrote no " << name;
-        ASSERT_FALSE(stored.empty()) << (committed / name).string()
-                                     << " is missing or empty: run make_human assets/human";
+        ASSERT_FALSE(stored.empty()) << (folder_of(expected()) / name).string()
+                                     << " is missing or empty: " << rerun;
         const auto mismatch = std::mismatch(generated.begin(), generated.end(), stored.begin(), stored.end());
         if (mismatch.first != generated.end() || mismatch.second != stored.end()) {
             ADD_FAILURE() << name << " differs from the committed file at byte "
                           << (mismatch.first - generated.begin()) << " (generated " << generated.size()
-                          << " bytes, committed " << stored.size()
-                          << " bytes): rerun make_human assets/human";
+                          << " bytes, committed " << stored.size() << " bytes): " << rerun;
         }
     }
-    std::size_t written = 0;
-    for (const auto& entry : fs::directory_iterator(folder.path())) written += entry.is_regular_file();
-    EXPECT_EQ(asset_files().size(), written) << "the generator writes exactly the asset files";
+    std::size_t in_folder = 0, committed = 0;
+    for (const auto& entry : fs::directory_iterator(folder.path)) in_folder += entry.is_regular_file();
+    for (const auto& entry : fs::directory_iterator(folder_of(expected())))
+        committed += entry.is_regular_file();
+    EXPECT_EQ(files.size(), in_folder) << "the generator writes exactly the asset files";
+    EXPECT_EQ(files.size(), committed) << "the committed folder holds exactly the generated files";
 }
 
 // The generator skips a limb's shapes where a bound shows they cannot change the field; the bound must
 // hold wherever the surface is, or a hand or foot could lose a piece without any other test noticing.
+// On assets/human only: every plan's body is built at the standard proportions from the same limbs
+// (the short human is stretched afterwards), and there the surface is where the field is zero.
 TEST(HumanAssets, GeneratorCullingNeverChangesTheBodyField) {
     const human::skeleton_layout skeleton = human::build_skeleton();
     const human::body_sdf body(skeleton);
     std::size_t changed = 0;
-    for (const vertex& v : assets().skin.vertices)
+    for (const vertex& v : assets_of(cases[0]).skin.vertices)
         for (const float offset : {-0.01f, 0.0f, 0.01f, 0.04f}) {
             const glm::dvec3 p(v.position + offset * v.normal);
             changed += body.distance(p) != body.distance_without_culling(p);
@@ -136,10 +143,10 @@ TEST(HumanAssets, GeneratorCullingNeverChangesTheBodyField) {
     EXPECT_EQ(0u, changed);
 }
 
-TEST(HumanAssets, MeshHasABudgetSizedIndexedTriangleList) {
+TEST_P(Assets, MeshHasABudgetSizedIndexedTriangleList) {
     const mesh& skin = assets().skin;
-    EXPECT_GE(skin.vertices.size(), 10000u);
-    EXPECT_LE(skin.vertices.size(), 30000u);
+    EXPECT_GE(skin.vertices.size(), expected().min_vertices);
+    EXPECT_LE(skin.vertices.size(), expected().max_vertices);
     ASSERT_EQ(0u, skin.indices.size() % 3);
     ASSERT_GT(skin.indices.size(), 0u);
     for (std::size_t t = 0; t < skin.indices.size(); t += 3) {
@@ -149,7 +156,7 @@ TEST(HumanAssets, MeshHasABudgetSizedIndexedTriangleList) {
     }
 }
 
-TEST(HumanAssets, MeshIsClosedAndWoundCounterClockwiseFromOutside) {
+TEST_P(Assets, MeshIsClosedAndWoundCounterClockwiseFromOutside) {
     const mesh& skin = assets().skin;
     // Closed and consistently wound: every directed edge occurs once, and so does its reverse.
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
@@ -175,37 +182,37 @@ TEST(HumanAssets, MeshIsClosedAndWoundCounterClockwiseFromOutside) {
         volume += glm::dot(pa, glm::cross(pb, pc)) / 6.0;
         if (glm::dot(face, glm::dvec3(a.normal + b.normal + c.normal)) <= 0.0) ++disagreeing;
     }
-    // A person of about 65 kg: 0.065 cubic metres.
-    EXPECT_GT(volume, 0.04);
-    EXPECT_LT(volume, 0.09);
+    EXPECT_GT(volume, expected().min_volume);
+    EXPECT_LT(volume, expected().max_volume);
     EXPECT_LE(disagreeing, skin.indices.size() / 3 / 1000)
         << "faces whose winding disagrees with the normals";
 }
 
-TEST(HumanAssets, VerticesHaveFinitePositionsAndUnitNormals) {
+TEST_P(Assets, VerticesHaveFinitePositionsAndUnitNormals) {
     for (const vertex& v : assets().skin.vertices) {
         ASSERT_TRUE(finite(v.position) && finite(v.normal));
         ASSERT_NEAR(1.0f, glm::length(v.normal), 1e-5f);
     }
 }
 
-TEST(HumanAssets, StandsOnTheFloorFacingMinusYWithArmsOut) {
+TEST_P(Assets, StandsOnTheFloorFacingMinusYWithArmsOut) {
     glm::vec3 lo(1e9f), hi(-1e9f);
     float head_front = 0.f, head_back = 0.f;
     for (const vertex& v : assets().skin.vertices) {
         lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
-        if (v.position.z > 1.55f)
+        if (v.position.z > expected().head_from)
             head_front = std::min(head_front, v.position.y), head_back = std::max(head_back, v.position.y);
     }
     EXPECT_NEAR(0.0f, lo.z, 0.005f) << "feet on z = 0";
-    EXPECT_NEAR(1.76f, hi.z, 0.03f) << "height";
-    EXPECT_NEAR(1.6f, hi.x - lo.x, 0.1f) << "fingertip to fingertip";
+    EXPECT_NEAR(expected().height, hi.z, 0.03f) << "height";
+    EXPECT_NEAR(expected().span, hi.x - lo.x, 0.1f) << "fingertip to fingertip";
     EXPECT_NEAR(-lo.x, hi.x, 0.01f) << "symmetric in x";
     EXPECT_GT(-head_front, head_back) << "the nose and face stick out towards -Y";
 }
 
-TEST(HumanAssets, SkeletonIsSmallAndTopologicallySorted) {
+TEST_P(Assets, SkeletonIsSmallAndTopologicallySorted) {
     const std::vector<bone>& bones = assets().bones;
+    EXPECT_EQ(static_cast<std::size_t>(expected().bones), bones.size());
     ASSERT_GE(bones.size(), 1u);
     ASSERT_LE(bones.size(), static_cast<std::size_t>(max_bones));
     EXPECT_EQ(-1, bones[0].parent_id);
@@ -217,7 +224,35 @@ TEST(HumanAssets, SkeletonIsSmallAndTopologicallySorted) {
     }
 }
 
-TEST(HumanAssets, EveryVertexHasTwoNearbyRelatedBonesWeighingExactly255) {
+// The two models number their bones in two different valid orders, so that code relying on the first
+// model's order (a parent just before its child, say) shows on the second.
+TEST_P(Assets, BonesAreNumberedInTheModelsOwnOrder) {
+    const std::vector<bone>& bones = assets().bones;
+    std::vector<int> depth(bones.size(), 0);
+    std::size_t after_parent = 0;
+    for (std::size_t i = 1; i < bones.size(); ++i) {
+        depth[i] = depth[static_cast<std::size_t>(bones[i].parent_id)] + 1;
+        after_parent += bones[i].parent_id == static_cast<int>(i) - 1;
+    }
+    for (std::size_t i = 1; i < bones.size(); ++i) {
+        if (expected().breadth_first) {
+            EXPECT_GE(depth[i], depth[i - 1]) << "bone " << i << " is less deep than the bone before it";
+        } else {
+            // Depth first: a bone's parent is the bone before it or one of that bone's ancestors.
+            int ancestor = static_cast<int>(i) - 1;
+            while (ancestor >= 0 && ancestor != bones[i].parent_id)
+                ancestor = bones[static_cast<std::size_t>(ancestor)].parent_id;
+            EXPECT_EQ(bones[i].parent_id, ancestor)
+                << "bone " << i << " does not continue a depth-first walk";
+        }
+    }
+    if (expected().breadth_first)
+        EXPECT_LT(after_parent, bones.size() / 4) << "most bones should not come right after their parent";
+    else
+        EXPECT_GT(after_parent, bones.size() / 2) << "a limb's bones should follow one another";
+}
+
+TEST_P(Assets, EveryVertexHasTwoNearbyRelatedBonesWeighingExactly255) {
     const model& m = assets();
     const int bone_count = static_cast<int>(m.bones.size());
     auto joint = [&](int b) { return m.bones[static_cast<std::size_t>(b)].offset; };
@@ -260,9 +295,9 @@ TEST(HumanAssets, EveryVertexHasTwoNearbyRelatedBonesWeighingExactly255) {
     }
 }
 
-TEST(HumanAssets, SixPosesOfUnitQuaternionsForEveryBone) {
+TEST_P(Assets, TheModelsPosesAreUnitQuaternionsForEveryBone) {
     const model& m = assets();
-    ASSERT_EQ(static_cast<std::size_t>(committed_pose_count), m.poses.size());
+    ASSERT_EQ(static_cast<std::size_t>(expected().poses), m.poses.size());
     for (std::size_t p = 0; p < m.poses.size(); ++p) {
         ASSERT_EQ(m.bones.size(), m.poses[p].size()) << "pose " << p;
         for (std::size_t b = 0; b < m.poses[p].size(); ++b) {
@@ -277,14 +312,14 @@ TEST(HumanAssets, SixPosesOfUnitQuaternionsForEveryBone) {
 
 // The typical mistake of each stage must show: a missing scale, lerp or nlerp instead of slerp, a slerp
 // without the shortest-path sign check, a root that is not copied.
-TEST(HumanAssets, PosesExerciseScaleLargeTurnsSignFlipsAndTheRoot) {
+TEST_P(Assets, PosesExerciseScaleLargeTurnsSignFlipsAndTheRoot) {
     const model& m = assets();
-    ASSERT_EQ(static_cast<std::size_t>(committed_pose_count), m.poses.size());
+    const int pose_count = static_cast<int>(m.poses.size());
     bool scaled = false, negative_dot = false;
     double largest_turn = 0.0;
-    for (int p = 0; p < committed_pose_count; ++p) {
+    for (int p = 0; p < pose_count; ++p) {
         const pose& a = m.poses[static_cast<std::size_t>(p)];
-        const pose& b = m.poses[static_cast<std::size_t>(next_pose(p))];
+        const pose& b = m.poses[static_cast<std::size_t>(next_pose(m, p))];
         for (std::size_t i = 0; i < a.size(); ++i) {
             scaled = scaled || std::abs(a[i].scale - 1.f) > 0.1f;
             negative_dot = negative_dot || dot(a[i].rotation, b[i].rotation) < -0.1f;
@@ -296,8 +331,8 @@ TEST(HumanAssets, PosesExerciseScaleLargeTurnsSignFlipsAndTheRoot) {
     EXPECT_TRUE(negative_dot) << "no consecutive poses store quaternions with a negative dot product";
 
     double root_moves = 0.0, root_turns = 0.0;
-    for (int p = 0; p < committed_pose_count; ++p)
-        for (int q = 0; q < committed_pose_count; ++q) {
+    for (int p = 0; p < pose_count; ++p)
+        for (int q = 0; q < pose_count; ++q) {
             const bone_pose& a = m.poses[static_cast<std::size_t>(p)][0];
             const bone_pose& b = m.poses[static_cast<std::size_t>(q)][0];
             root_moves =
@@ -310,7 +345,7 @@ TEST(HumanAssets, PosesExerciseScaleLargeTurnsSignFlipsAndTheRoot) {
 
 // A pose turns each bone about its own rest joint, so a child's joint goes exactly where its parent
 // takes that point: the limbs stay connected whatever the pose.
-TEST(HumanAssets, ChildJointsStayAttachedToTheirParentsInEveryPose) {
+TEST_P(Assets, ChildJointsStayAttachedToTheirParentsInEveryPose) {
     const model& m = assets();
     for (std::size_t p = 0; p < m.poses.size(); ++p) {
         const std::vector<bone_pose> g = global_transforms(m, m.poses[p]);
@@ -326,11 +361,11 @@ TEST(HumanAssets, ChildJointsStayAttachedToTheirParentsInEveryPose) {
 // Between two poses, interpolated as the slides say (slerp the rotations, mix scales and translations),
 // the joints drift apart, because a pose's translation is not linear in its rotation. The poses are
 // made so that this stays small; a pose swinging a limb far would tear it off mid-way.
-TEST(HumanAssets, JointsStayNearlyAttachedHalfwayBetweenPoses) {
+TEST_P(Assets, JointsStayNearlyAttachedHalfwayBetweenPoses) {
     const model& m = assets();
-    for (int p = 0; p < committed_pose_count; ++p) {
+    for (int p = 0; p < static_cast<int>(m.poses.size()); ++p) {
         const pose& a = m.poses[static_cast<std::size_t>(p)];
-        const pose& b = m.poses[static_cast<std::size_t>(next_pose(p))];
+        const pose& b = m.poses[static_cast<std::size_t>(next_pose(m, p))];
         pose halfway(a.size());
         for (std::size_t i = 0; i < a.size(); ++i) {
             halfway[i].rotation = glm::slerp(a[i].rotation, b[i].rotation, 0.5f);
@@ -342,13 +377,13 @@ TEST(HumanAssets, JointsStayNearlyAttachedHalfwayBetweenPoses) {
             const glm::vec3 joint = m.bones[i].offset;
             const float drift = glm::length(apply(g[i], joint) -
                                             apply(g[static_cast<std::size_t>(m.bones[i].parent_id)], joint));
-            EXPECT_LT(drift, 0.035f) << "between poses " << p << " and " << next_pose(p) << ", bone " << i;
+            EXPECT_LT(drift, 0.035f) << "between poses " << p << " and " << next_pose(m, p) << ", bone " << i;
         }
     }
 }
 
 // Posed by linear blend skinning, the dancer neither sinks into the floor nor floats above it.
-TEST(HumanAssets, DancerKeepsAFootOnTheFloorInEveryPose) {
+TEST_P(Assets, DancerKeepsAFootOnTheFloorInEveryPose) {
     const model& m = assets();
     for (std::size_t p = 0; p < m.poses.size(); ++p) {
         const std::vector<bone_pose> g = global_transforms(m, m.poses[p]);
@@ -362,5 +397,8 @@ TEST(HumanAssets, DancerKeepsAFootOnTheFloorInEveryPose) {
         EXPECT_NEAR(0.0f, lowest, 0.02f) << "pose " << p;
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, Assets, testing::ValuesIn(cases),
+                         [](const testing::TestParamInfo<model_case>& info) { return info.param.name; });
 
 } // namespace

@@ -1,8 +1,10 @@
-# The generator of assets/human. A library as well as a program, so that a test can check that the
+# The generator of assets/human and assets/short_human. A library as well as a program, so that a test can check that the
 # committed files are exactly what this code produces.
 
 add_library(make_human_lib STATIC
   detmath.cpp
+  body_plan.cpp
+  body_warp.cpp
   skeleton.cpp
   body_sdf.cpp
   lattice.cpp

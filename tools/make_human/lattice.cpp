@@ -9,10 +9,6 @@
 namespace human {
 namespace {
 
-constexpr double body_spacing = 0.0125; // the trunk, head, legs, upper arms
-constexpr double hand_spacing_x = 0.0045;
-constexpr double hand_magnification = 2.8; // y and z spacing over the hands: body_spacing / this
-
 // Lines along y and z are shared by all columns, so their range is the body's bounding box plus air;
 // the extra air is where the hand columns take the lines they pull in.
 constexpr double y_min = -0.27, y_max = 0.23;
@@ -78,11 +74,11 @@ box hand_box(const skeleton_layout& skel) {
     return b;
 }
 
-std::vector<double> x_lines(double x_extent) {
+std::vector<double> x_lines(double x_extent, const body_plan& plan) {
     std::vector<double> half{0.0};
     while (half.back() < x_extent) {
         const double s = hand_weight(half.back());
-        half.push_back(half.back() + (1.0 - s) * body_spacing + s * hand_spacing_x);
+        half.push_back(half.back() + (1.0 - s) * plan.body_spacing + s * plan.hand_spacing_x);
     }
     std::vector<double> lines;
     for (std::size_t i = half.size() - 1; i > 0; --i) lines.push_back(-half[i]);
@@ -92,17 +88,17 @@ std::vector<double> x_lines(double x_extent) {
 
 } // namespace
 
-lattice make_body_lattice(const skeleton_layout& skeleton) {
+lattice make_body_lattice(const skeleton_layout& skeleton, const body_plan& plan) {
     const box hand = hand_box(skeleton);
     lattice g;
-    g.x = x_lines(hand.hi.x);
-    const std::vector<double> body_y = uniform_lines(y_min, y_max, body_spacing);
-    const std::vector<double> body_z = uniform_lines(z_min, z_max, body_spacing);
+    g.x = x_lines(hand.hi.x, plan);
+    const std::vector<double> body_y = uniform_lines(y_min, y_max, plan.body_spacing);
+    const std::vector<double> body_z = uniform_lines(z_min, z_max, plan.body_spacing);
     g.nx = static_cast<int>(g.x.size());
     g.ny = static_cast<int>(body_y.size());
     g.nz = static_cast<int>(body_z.size());
-    const band_map hand_y(y_min, y_max, hand.lo.y, hand.hi.y, hand_magnification);
-    const band_map hand_z(z_min, z_max, hand.lo.z, hand.hi.z, hand_magnification);
+    const band_map hand_y(y_min, y_max, hand.lo.y, hand.hi.y, plan.hand_magnification);
+    const band_map hand_z(z_min, z_max, hand.lo.z, hand.hi.z, plan.hand_magnification);
     g.y.reserve(static_cast<std::size_t>(g.nx) * g.ny);
     g.z.reserve(static_cast<std::size_t>(g.nx) * g.nz);
     for (double x : g.x) {

@@ -23,6 +23,8 @@ struct lattice {
     }
 };
 
-lattice make_body_lattice(const skeleton_layout& skeleton);
+// Cells of the plan's body_spacing over the trunk, head, legs and upper arms; over the hands
+// hand_spacing_x along x and body_spacing / hand_magnification along y and z.
+lattice make_body_lattice(const skeleton_layout& skeleton, const body_plan& plan);
 
 } // namespace human

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 // A pose stores, per bone, a transform relative to the parent and to the rest pose: the parent's global
 // transform times it gives the bone's global transform, which applies to rest-pose vertices. Because
@@ -11,13 +12,14 @@
 // turning bone i by R about its rest joint j is the transform p -> s R (p - j) + j, whose translation is
 // j - s R j; the joint then stays where the parent has taken it.
 //
-// The dance is a twist that turns, one key pose a second. The hips and the shoulders swing against each
-// other; the hips turn 135 degrees in one step while the shoulders hold, then the shoulders turn 120
-// while the hips swing back 15: a full circle every six poses, so pose 5 (root turned 255 degrees)
-// leads into pose 0 (37.5 = 397.5 degrees) and their stored root quaternions have a negative dot
-// product. Knees bent and bouncing, up on the balls of the feet, forearms pumping in front; in pose 2
-// jazz hands (scaled 1.2) and a glance over one shoulder, in pose 3 over the other (a 100 degree turn
-// of the head), in pose 4 a big head (scaled 1.15).
+// The dance is a twist that turns, one key pose a second, a full circle in the whole loop. The hips and
+// the shoulders swing against each other. With six poses the hips turn 135 degrees in one step while
+// the shoulders hold, then the shoulders turn 120 while the hips swing back 15, so pose 5 (root turned
+// 255 degrees) leads into pose 0 (37.5 = 397.5 degrees) and their stored root quaternions have a
+// negative dot product; with eight the steps are 120 and -30, and the same holds from pose 7 to 0.
+// Knees bent and bouncing, up on the balls of the feet, forearms pumping in front; in pose 2 jazz hands
+// (scaled 1.2) and a glance over one shoulder, in pose 3 over the other (a 100 degree turn of the head), in
+// pose 4 a big head (scaled 1.15).
 //
 // Why the big turns are all about the vertical: the translation j - s R j is not linear in R, so the
 // slides' interpolation (slerp the rotation, mix the translation) lets a joint drift off its parent
@@ -216,11 +218,17 @@ void plant(pose_builder& b, int side, double yaw, double outwards, double heel) 
     b.set(limb.toes, glm::inverse(tilt));
 }
 
-// Pose `step` of the twist described at the top.
-pose twist_step(const skeleton_layout& s, int step) {
+// A spine or a neck of one bone or more bends as a whole: each of its bones takes its share.
+void bend_chain(pose_builder& b, const std::vector<int>& chain, double pitch, double twist) {
+    const double n = static_cast<double>(chain.size());
+    for (int bone : chain) b.set(bone, trunk_rotation(pitch / n, 0.0, twist / n));
+}
+
+// Pose `step` of `count`, of the twist described at the top.
+pose twist_step(const skeleton_layout& s, int step, int count) {
     pose_builder b(s);
     const double swing = step % 2 == 0 ? 1.0 : -1.0;
-    const double facing = 60.0 * step;
+    const double facing = 360.0 / count * step;
     const double hips = 37.5 * swing;
     const double yaw = facing + hips;
     const dquat turn = axis_angle(up, yaw);
@@ -231,18 +239,18 @@ pose twist_step(const skeleton_layout& s, int step) {
     b.set(s.root, turn);
     b.shift_root(turn * dvec3(0.025 * swing, 0.0, bounce));
 
-    b.set(s.spine, trunk_rotation(7.0, 0.0, -0.9 * hips));
+    bend_chain(b, s.spine, 7.0, -0.9 * hips);
     b.set(s.chest, trunk_rotation(4.0, 0.0, -0.9 * hips));
     // The head keeps facing where the dancer is going, except for a glance over each shoulder.
     double glance = 0.0;
     if (step == 2) glance = 40.0;
     if (step == 3) glance = -30.0;
-    b.set(s.neck, trunk_rotation(-4.0, 0.0, 0.3 * 0.8 * hips));
+    bend_chain(b, s.neck, -4.0, 0.3 * 0.8 * hips);
     b.set(s.head, trunk_rotation(-4.0, 0.0, 0.5 * 0.8 * hips + glance));
     if (step == 4) b.scale(s.head, 1.15);
     // The same rotation stored as -q: a slerp without the shortest-path check swings the trunk round
     // the long way on the way into and out of this pose.
-    if (step == 3) b.negate_stored_quaternion(s.spine);
+    if (step == 3) b.negate_stored_quaternion(s.spine.front());
 
     for (int side = 0; side < 2; ++side) {
         // The arms swing against the hips: forwards on the side whose hip goes back.
@@ -266,9 +274,12 @@ pose twist_step(const skeleton_layout& s, int step) {
 
 } // namespace
 
-std::vector<pose> make_poses(const skeleton_layout& s) {
+std::vector<pose> make_poses(const skeleton_layout& s, int count) {
+    // The hips swing to one side and back: an odd count would end the loop on the same side it starts.
+    if (count < 2 || count % 2 != 0)
+        throw std::invalid_argument("make_poses: the count must be even, at least 2");
     std::vector<pose> poses;
-    for (int k = 0; k < 6; ++k) poses.push_back(twist_step(s, k));
+    for (int k = 0; k < count; ++k) poses.push_back(twist_step(s, k, count));
     return poses;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// The six key poses of a short dance that loops (pose 5 leads back into pose 0).
+// The key poses of a short dance that loops (the last pose leads back into pose 0): six for
+// assets/human, eight for assets/short_human.
 
 #include "skeleton.hpp"
 
@@ -9,6 +10,7 @@
 
 namespace human {
 
-std::vector<pose> make_poses(const skeleton_layout& skeleton);
+// `count` poses, even and at least 2 (else std::invalid_argument).
+std::vector<pose> make_poses(const skeleton_layout& skeleton, int count);
 
 } // namespace human

@@ -15,6 +15,16 @@ std::vector<int> skeleton_layout::children(int bone) const {
     return result;
 }
 
+hand_frame hand_frame_along(const glm::dvec3& left_arm, int side) {
+    hand_frame h;
+    h.along = to_side(left_arm, side);
+    h.across = {0.0, 1.0, 0.0};
+    // Palms face the thighs: the normal is the arm direction turned 90 degrees down towards the body.
+    // Mirrored rather than recomputed, because a cross product flips under a mirror.
+    h.palm_normal = to_side(glm::normalize(glm::cross(h.across, left_arm)), side);
+    return h;
+}
+
 namespace {
 
 struct builder {
@@ -32,7 +42,61 @@ struct builder {
         s.bones.push_back(b);
         return static_cast<int>(s.bones.size()) - 1;
     }
+
+    // `count` bones of equal length from `from` to `to` named name_1, name_2, ... (just `name` when
+    // there is one), the radius and the weight segment shared out along them.
+    std::vector<int> add_chain(const std::string& name, int parent, int count, const glm::dvec3& from,
+                               const glm::dvec3& to, double r0, double r1, const glm::dvec3& weight_from,
+                               const glm::dvec3& weight_to) {
+        std::vector<int> chain;
+        for (int k = 0; k < count; ++k) {
+            const std::string part = count == 1 ? name : name + "_" + std::to_string(k + 1);
+            const int bone = add(part, parent, along(from, to, k, count), along(from, to, k + 1, count),
+                                 along(r0, r1, k, count), along(r0, r1, k + 1, count));
+            s.bones[bone].weight_from = along(weight_from, weight_to, k, count);
+            s.bones[bone].weight_to = along(weight_from, weight_to, k + 1, count);
+            chain.push_back(bone);
+            parent = bone;
+        }
+        return chain;
+    }
+
+    // Point k of n + 1 from a to b; the ends exactly, so that a chain of one bone is the bone itself.
+    template <class T> static T along(const T& a, const T& b, int k, int n) {
+        if (k == 0) return a;
+        if (k == n) return b;
+        return a + (b - a) * (static_cast<double>(k) / n);
+    }
 };
+
+// Renumbers the bones breadth first, keeping each depth's bones in their old order: the parents still
+// come first, but most bones no longer follow their parent directly.
+void number_breadth_first(skeleton_layout& s) {
+    const int count = static_cast<int>(s.bones.size());
+    std::vector<int> order{s.root};
+    for (std::size_t next = 0; next < order.size(); ++next)
+        for (int child : s.children(order[next])) order.push_back(child);
+    std::vector<int> new_index(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i) new_index[order[i]] = i;
+    std::vector<bone_def> bones;
+    for (int old : order) {
+        bones.push_back(s.bones[old]);
+        if (bones.back().parent >= 0) bones.back().parent = new_index[bones.back().parent];
+    }
+    s.bones = std::move(bones);
+    // Every bone number the layout holds.
+    auto renumber = [&](int& bone) { bone = new_index[bone]; };
+    renumber(s.root), renumber(s.chest), renumber(s.head);
+    for (int& b : s.spine) renumber(b);
+    for (int& b : s.neck) renumber(b);
+    for (limb_bones& limb : s.limbs) {
+        for (int* b : {&limb.clavicle, &limb.upper_arm, &limb.forearm, &limb.hand, &limb.thigh, &limb.shin,
+                       &limb.foot, &limb.toes})
+            renumber(*b);
+        for (auto& finger : limb.fingers)
+            for (int& b : finger) renumber(b);
+    }
+}
 
 // Finger measurements, index to little: where the knuckle sits on the palm, how far the finger fans
 // out from the hand's axis, phalanx lengths and thickness. Slightly spread so that the polygoniser
@@ -62,12 +126,7 @@ void add_arm(builder& b, skeleton_layout& s, int side) {
     const glm::dvec3 elbow = shoulder + 0.28 * arm;
     const glm::dvec3 wrist = elbow + 0.245 * arm;
 
-    hand_frame h;
-    h.along = arm;
-    h.across = {0.0, 1.0, 0.0};
-    // Palms face the thighs: the normal is the arm direction turned 90 degrees down towards the body.
-    // Mirrored rather than recomputed, because a cross product flips under a mirror.
-    h.palm_normal = to_side(glm::normalize(glm::cross(h.across, left_arm)), side);
+    const hand_frame h = hand_frame_along(left_arm, side);
     s.hands[side] = h;
     const std::string prefix = side == left ? "left_" : "right_";
 
@@ -133,20 +192,21 @@ void add_leg(builder& b, skeleton_layout& s, int side) {
 
 } // namespace
 
-skeleton_layout build_skeleton() {
+skeleton_layout build_skeleton(const body_plan& plan) {
     skeleton_layout s;
     builder b{s};
     s.root = b.add("pelvis", -1, {0.0, 0.0, 0.95}, {0.0, 0.0, 1.06}, 0.13, 0.13);
-    s.spine = b.add("spine", s.root, {0.0, 0.0, 1.06}, {0.0, 0.0, 1.23}, 0.13, 0.13);
-    // The midline joints lie on the z axis, which the poses' twists rely on.
-    s.chest = b.add("chest", s.spine, {0.0, 0.0, 1.23}, {0.0, 0.0, 1.46}, 0.13, 0.13);
-    s.neck = b.add("neck", s.chest, {0.0, 0.0, 1.46}, {0.0, 0.0, 1.565}, 0.064, 0.056);
-    s.head = b.add("head", s.neck, {0.0, 0.0, 1.565}, {0.0, -0.005, 1.70}, 0.085, 0.085);
-    // The trunk bones are thick, so their weight segments stop short of the thin neck, which would
-    // otherwise be taken over by the chest below and the head above.
+    // The midline joints lie on the z axis, which the poses' twists rely on. The trunk bones are
+    // thick, so their weight segments stop short of the thin neck, which would otherwise be taken over
+    // by the chest below and the head above.
+    s.spine = b.add_chain("spine", s.root, plan.spine_bones, {0.0, 0.0, 1.06}, {0.0, 0.0, 1.23}, 0.13, 0.13,
+                          {0.0, 0.0, 1.06}, {0.0, 0.0, 1.2});
+    s.chest = b.add("chest", s.spine.back(), {0.0, 0.0, 1.23}, {0.0, 0.0, 1.46}, 0.13, 0.13);
+    s.neck = b.add_chain("neck", s.chest, plan.neck_bones, {0.0, 0.0, 1.46}, {0.0, 0.0, 1.565}, 0.064, 0.056,
+                         {0.0, 0.0, 1.46}, {0.0, 0.0, 1.565});
+    s.head = b.add("head", s.neck.back(), {0.0, 0.0, 1.565}, {0.0, -0.005, 1.70}, 0.085, 0.085);
     s.bones[s.root].weight_from = {0.0, 0.01, 0.9};
     s.bones[s.root].weight_to = {0.0, 0.0, 1.0};
-    s.bones[s.spine].weight_to = {0.0, 0.0, 1.2};
     s.bones[s.chest].weight_from = {0.0, 0.0, 1.24};
     s.bones[s.chest].weight_to = {0.0, 0.0, 1.34};
     s.bones[s.head].weight_from = {0.0, -0.01, 1.62};
@@ -154,6 +214,7 @@ skeleton_layout build_skeleton() {
     add_arm(b, s, right);
     add_leg(b, s, left);
     add_leg(b, s, right);
+    if (plan.numbering == bone_numbering::breadth_first) number_breadth_first(s);
     return s;
 }
 

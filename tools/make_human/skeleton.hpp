@@ -6,6 +6,8 @@
 // Rest pose: an A pose, arms 30 degrees below horizontal, palms towards the thighs, thumbs forward.
 // Every bone's rest orientation is the identity, so a bone's local frame at rest is the model frame.
 
+#include "body_plan.hpp"
+
 #include <glm/glm.hpp>
 
 #include <array>
@@ -49,7 +51,8 @@ struct hand_frame {
 
 struct skeleton_layout {
     std::vector<bone_def> bones; // topologically sorted, root first
-    int root = -1, spine = -1, chest = -1, neck = -1, head = -1;
+    int root = -1, chest = -1, head = -1;
+    std::vector<int> spine, neck; // bottom to top: the plan's spine_bones and neck_bones
     std::array<limb_bones, 2> limbs{};
     std::array<hand_frame, 2> hands{};
     std::array<glm::dvec3, 2> arm_direction{}; // shoulder to wrist, rest pose
@@ -60,6 +63,11 @@ struct skeleton_layout {
 // x -> -x: the right side is built as the mirror image of the left.
 glm::dvec3 to_side(const glm::dvec3& left_side_point, int side);
 
-skeleton_layout build_skeleton();
+// The hand's rest frame for an arm pointing along `left_arm` on the left side, mirrored for the right.
+hand_frame hand_frame_along(const glm::dvec3& left_arm, int side);
+
+// At the standard proportions (the plan's stretch is applied later, body_warp.hpp), with the plan's
+// spine, neck and numbering.
+skeleton_layout build_skeleton(const body_plan& plan = standard_plan());
 
 } // namespace human

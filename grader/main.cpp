@@ -28,6 +28,8 @@ With --class: every folder in DIR is one student's submission; each gets its rep
 OUT/<folder>/, and OUT/class.csv and OUT/class.md sum up the class.
 
   --class DIR     grade every submission folder in DIR
+  --model DIR     grade on the model in DIR instead of the project's assets/human (for the
+                  reference and the student alike; the reports say which model it was)
   --config FILE   settings over the defaults (grader/config/default.json lists them)
   --out DIR       where the reports and images go (default: grade-report)
   --no-colour     plain console output even on a terminal
@@ -39,7 +41,7 @@ Exit code: 0 all checks passed, 1 some check did not pass, 2 wrong usage, 3 the 
 const char* see_help = " (grade --help lists the options)";
 
 struct arguments {
-    fs::path folder, class_dir, config, out = "grade-report";
+    fs::path folder, class_dir, config, model, out = "grade-report";
     bool colour = isatty(STDOUT_FILENO) != 0;
     bool help = false;
 };
@@ -64,6 +66,8 @@ arguments parse(int argc, char** argv) {
             a.class_dir = value();
         else if (arg == "--out")
             a.out = value();
+        else if (arg == "--model")
+            a.model = value();
         else if (arg == "--no-colour" || arg == "--no-color")
             a.colour = false;
         else if (!arg.empty() && arg[0] == '-')
@@ -138,7 +142,17 @@ int main(int argc, char** argv) {
         request.recipe = grader::load_recipe(GRADER_RECIPE);
         const fs::path source = request.recipe.source_dir;
         if (!args.config.empty()) request.config = grader::load_config(args.config);
-        request.model_dir = source / "assets/human";
+        if (args.model.empty()) {
+            request.model_dir = source / "assets/human";
+            request.model = grader::check_model(request.model_dir, "assets/human");
+        } else {
+            try {
+                request.model = grader::check_model(args.model, args.model.string());
+            } catch (const grader::grader_error& e) {
+                throw grader::grader_error(std::string("--model ") + e.what());
+            }
+            request.model_dir = fs::absolute(args.model);
+        }
         request.out_dir = args.out;
         request.cache_dir = GRADER_CACHE_DIR;
         std::vector<fs::path> class_folders;

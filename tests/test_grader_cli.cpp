@@ -236,6 +236,35 @@ TEST_F(GraderMisuse, ConfigTimeThatIsNotAFiniteNumberFromZeroOn) {
     expect_config_refused(R"({"times": [NaN]})", {"not valid JSON", "line 1"}); // JSON has no NaN
 }
 
+// A copy of a committed model in `folder`, to break.
+fs::path copy_of_model(const std::string& name, const fs::path& folder) {
+    fs::create_directories(folder);
+    for (const auto& entry : fs::directory_iterator(source_dir / "assets" / name))
+        fs::copy_file(entry.path(), folder / entry.path().filename());
+    return folder;
+}
+
+TEST_F(GraderMisuse, ModelThatIsMissing) {
+    const fs::path nowhere = dir_ / "no-model";
+    expect_refused({folder_.string(), "--model", nowhere.string()}, cannot_run,
+                   {"--model " + nowhere.string() + ": model folder not found"});
+    expect_refused({folder_.string(), "--model"}, bad_usage, {"--model needs a value"});
+}
+
+TEST_F(GraderMisuse, ModelThatIsBroken) {
+    const fs::path model = copy_of_model("short_human", dir_ / "model");
+    fs::resize_file(model / "mesh.bin", fs::file_size(model / "mesh.bin") - 1);
+    expect_refused({folder_.string(), "--model", model.string()}, cannot_run,
+                   {"--model " + (model / "mesh.bin").string() + ": truncated: 10222 vertices"});
+    fs::copy_file(source_dir / "assets/short_human/mesh.bin", model / "human.bin");
+    expect_refused({folder_.string(), "--model", model.string()}, cannot_run,
+                   {"--model " + model.string() + ": both mesh.bin and human.bin"});
+    fs::remove(model / "human.bin");
+    fs::remove(model / "pose_0.bin");
+    expect_refused({"--class", dir_.string(), "--model", model.string()}, cannot_run,
+                   {"--model " + model.string() + ": no poses: pose_0.bin not found"});
+}
+
 TEST_F(GraderMisuse, OutThatIsAFile) {
     const fs::path file = write_file(dir_ / "notes.txt", "not a folder\n");
     expect_refused({folder_.string(), "--out", file.string()}, cannot_run,
@@ -255,6 +284,36 @@ TEST(Grading, FolderGivenAsARelativePath) {
     const auto report = nlohmann::json::parse(read_file(dir / "report/report.json"));
     EXPECT_EQ(report["passed"], true) << report.dump(2);
     EXPECT_EQ(report["submission"], "submission"); // as given
+    EXPECT_EQ(report["model"], nlohmann::json::parse(R"({"folder": "assets/human", "bones": 51, "poses": 6,
+                                                         "vertices": 23006})"));
+    EXPECT_EQ(r.out.rfind("Model: assets/human (51 bones, 6 poses, 23006 vertices)\n", 0), 0u) << r.out;
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+// The reference graded on the second model, given as a relative path (the children run in folders
+// of their own), alone and in a class: the reference and the student both get it, and every report
+// says which model it was.
+TEST(Grading, OnAnotherModel) {
+    const fs::path dir = fresh_dir("model");
+    reference_submission(dir / "class" / "ann");
+    copy_of_model("short_human", dir / "short");
+    const outcome r =
+        grade({"class/ann", "--model", "short", "--out", "report", "--no-colour"}, dir, {.cwd = dir});
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    const std::string summary = "short (55 bones, 8 poses, 10222 vertices)";
+    EXPECT_EQ(r.out.rfind("Model: " + summary + "\n", 0), 0u) << r.out;
+    const auto report = nlohmann::json::parse(read_file(dir / "report/report.json"));
+    EXPECT_EQ(report["passed"], true) << report.dump(2);
+    EXPECT_EQ(report["model"],
+              nlohmann::json::parse(R"({"folder": "short", "bones": 55, "poses": 8, "vertices": 10222})"));
+    EXPECT_NE(read_file(dir / "report/report.md").find("**Model:** " + summary), std::string::npos);
+
+    const outcome c =
+        grade({"--class", "class", "--model", "short", "--out", "class-report"}, dir, {.cwd = dir});
+    EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
+    const auto ann = nlohmann::json::parse(read_file(dir / "class-report/ann/report.json"));
+    EXPECT_EQ(ann["model"], report["model"]);
+    EXPECT_EQ(ann["passed"], true) << ann.dump(2);
     if (!HasFailure()) fs::remove_all(dir);
 }
 

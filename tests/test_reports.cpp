@@ -182,7 +182,7 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
 
     std::vector<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.push_back(key);
-    EXPECT_THAT(keys, ElementsAre("schema", "submission", "points", "max_points", "passed", "checks",
+    EXPECT_THAT(keys, ElementsAre("schema", "submission", "model", "points", "max_points", "passed", "checks",
                                   "ignored_files", "protections"));
     EXPECT_EQ(j["schema"], "skinning-grader-report/1");
     EXPECT_EQ(j["submission"], "submissions/ivan <ivanov>");
@@ -383,6 +383,21 @@ TEST(MarkdownReport, FailingChecksGetSectionsWithFencesLongerThanTheirBackticks)
     EXPECT_THAT(md, HasSubstr("```text\nexpected (1, 2, 3)\n```\n"));
     EXPECT_EQ(md, grader::display::valid_utf8(md));
     for (unsigned char c : md) EXPECT_TRUE(c >= 0x20 || c == '\n') << "byte " << int(c);
+}
+
+// grade --model: the JSON, the Markdown and the console say which model the marks are for.
+TEST(Reports, NameTheModelGradedOn) {
+    grade_report r = sample_report();
+    r.model = {"models/short_human", 55, 8, 10222};
+    const auto j = nlohmann::ordered_json::parse(grader::to_json(r));
+    EXPECT_EQ(j["model"],
+              nlohmann::ordered_json::parse(
+                  R"({"folder": "models/short_human", "bones": 55, "poses": 8, "vertices": 10222})"));
+    EXPECT_THAT(grader::to_markdown(r),
+                HasSubstr("\n**Model:** models/short\\_human (55 bones, 8 poses, 10222 vertices)\n"));
+    EXPECT_EQ(lines_of(console_text(r, false)).front(),
+              "Model: models/short_human (55 bones, 8 poses, 10222 vertices)");
+    EXPECT_THAT(grader::to_junit_xml(r), HasSubstr("models/short_human (55 bones, 8 poses, 10222 vertices)"));
 }
 
 // ---------------------------------------------------------------------------------------------

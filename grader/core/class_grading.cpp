@@ -16,6 +16,7 @@ grade_report grade_or_zero(grade_request request, const fs::path& folder) {
     } catch (const grader_error& e) {
         grade_report none;
         none.submission = folder.string();
+        none.model = request.model;
         check_result missing;
         missing.id = "submission";
         missing.title = "Submission";

@@ -107,6 +107,16 @@ std::vector<check_result> run_checks(std::vector<std::function<check_result()>> 
 
 } // namespace
 
+model_summary check_model(const std::filesystem::path& folder, const std::string& shown) {
+    try {
+        const model m = fw::load_model(folder);
+        return {shown, static_cast<int>(m.bones.size()), static_cast<int>(m.poses.size()),
+                static_cast<int>(m.skin.vertices.size())};
+    } catch (const std::exception& e) {
+        throw grader_error(e.what());
+    }
+}
+
 grade_report grade(const grade_request& request) {
     const timed total{"grading in all"};
     const model human = [&] {
@@ -190,6 +200,7 @@ grade_report grade(const grade_request& request) {
 
     grade_report report;
     report.submission = request.work.folder.string();
+    report.model = request.model;
     report.ignored_files = request.work.ignored_files;
     report.protections = box.protections();
     report.checks = std::move(checks);

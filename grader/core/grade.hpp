@@ -14,12 +14,18 @@ struct grade_request {
     submission work;
     grader_config config;
     build_recipe recipe;
-    std::filesystem::path model_dir;
+    std::filesystem::path model_dir; // absolute: the children run in folders of their own
+    model_summary model;             // what the reports say of it (check_model)
     std::filesystem::path out_dir;   // images and the child processes' working folders
     std::filesystem::path cache_dir; // compiled submissions
 };
 
 // Throws grader_error when the grader itself cannot run (the reference fails, files are missing).
 grade_report grade(const grade_request& request);
+
+// Loads the model in `folder` with every check of the loader, so that a bad model stops the grader
+// before any grading; throws grader_error with the loader's message (it names the file and what is
+// wrong). `shown` is how the reports name the folder.
+model_summary check_model(const std::filesystem::path& folder, const std::string& shown);
 
 } // namespace grader

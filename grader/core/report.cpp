@@ -20,6 +20,11 @@ const char* to_string(verdict v) {
     return "error";
 }
 
+std::string model_summary::text() const {
+    return folder + " (" + std::to_string(bones) + " bones, " + std::to_string(poses) + " poses, " +
+           std::to_string(vertices) + " vertices)";
+}
+
 double grade_report::points() const {
     return std::accumulate(checks.begin(), checks.end(), 0.0,
                            [](double sum, const check_result& c) { return sum + c.points; });

@@ -26,8 +26,17 @@ struct check_result {
     std::vector<std::string> details; // where it first goes wrong: expected and got
 };
 
+// The model the submission was graded on (grade --model), for whoever reads the grade later.
+struct model_summary {
+    std::string folder; // as given to --model, or assets/human; empty: none was loaded
+    int bones = 0, poses = 0, vertices = 0;
+    // "assets/short_human (55 bones, 8 poses, 10222 vertices)", for the reports people read.
+    std::string text() const;
+};
+
 struct grade_report {
     std::string submission; // the folder graded, as given
+    model_summary model;
     std::vector<check_result> checks;
     std::vector<std::string> ignored_files; // files in the submission folder that were not used
     std::vector<std::string> protections;   // what confined the student's code (sandbox.hpp)

@@ -193,6 +193,9 @@ void write_ignored_files(std::ostream& out, const grade_report& report) {
 
 void write_console(std::ostream& out, const grade_report& report, bool colour) {
     const columns c = measure(report);
+    // Said first: marks from another model than the course's usual one mean something else.
+    if (!report.model.folder.empty())
+        out << truncate("Model: " + display::one_line(report.model.text()), line_width) << '\n';
     for (const check_result& check : report.checks) {
         write_check_line(out, check, c, colour);
         if (check.outcome != verdict::pass) write_details(out, check);

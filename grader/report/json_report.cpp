@@ -55,6 +55,10 @@ std::string to_json(const grade_report& report) {
     json j;
     j["schema"] = json_report_schema;
     j["submission"] = text(report.submission);
+    j["model"] = {{"folder", text(report.model.folder)},
+                  {"bones", report.model.bones},
+                  {"poses", report.model.poses},
+                  {"vertices", report.model.vertices}};
     j["points"] = points_value(report.points());
     j["max_points"] = points_value(report.max_points());
     j["passed"] = report.all_passed();

@@ -92,7 +92,8 @@ std::string to_junit_xml(const grade_report& report) {
            attribute("tests", std::to_string(report.checks.size())) +
            attribute("failures", std::to_string(failures)) + attribute("errors", std::to_string(errors)) +
            ">\n";
-    xml += "  <properties>\n" + property("submission", report.submission) +
+    const std::string model = report.model.folder.empty() ? "" : property("model", report.model.text());
+    xml += "  <properties>\n" + property("submission", report.submission) + model +
            property("points", display::format_points(report.points())) +
            property("max_points", display::format_points(report.max_points())) + "  </properties>\n";
     for (const check_result& check : report.checks) xml += testcase(check);

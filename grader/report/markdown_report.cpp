@@ -93,6 +93,7 @@ std::string to_markdown(const grade_report& report) {
     std::string md =
         "## Skinning grader: " + display::format_score(report.points(), report.max_points()) + "\n\n";
     if (!report.submission.empty()) md += "**Submission:** " + inline_text(report.submission) + "\n\n";
+    if (!report.model.folder.empty()) md += "**Model:** " + inline_text(report.model.text()) + "\n\n";
     md += table(report);
     md += ignored_files(report);
     for (const check_result& c : report.checks)

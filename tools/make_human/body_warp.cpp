@@ -13,33 +13,30 @@ double ramp_integral(double a, double b, double u) {
     return (b - a) * (t * t * t - 0.5 * t * t * t * t);
 }
 
-double stretch_from_zero(const axis_stretch& a, double u) {
-    double result = a.first_slope * u;
+// The map of u >= 0 and its slope there: each bend adds its change of slope, grown by smoothstep, to
+// the slope and the integral of that to the value.
+struct stretched {
+    double value, slope;
+};
+stretched stretch_from_zero(const axis_stretch& a, double u) {
+    stretched result{a.first_slope * u, a.first_slope};
     double slope = a.first_slope;
     for (const axis_stretch::bend& b : a.bends) {
-        result += (b.slope_after - slope) * ramp_integral(b.at - b.width, b.at + b.width, u);
-        slope = b.slope_after;
-    }
-    return result;
-}
-
-double slope_at(const axis_stretch& a, double u) {
-    double result = a.first_slope;
-    double slope = a.first_slope;
-    for (const axis_stretch::bend& b : a.bends) {
-        result += (b.slope_after - slope) * smoothstep(b.at - b.width, b.at + b.width, u);
+        const double from = b.at - b.width, to = b.at + b.width, change = b.slope_after - slope;
+        result.value += change * ramp_integral(from, to, u);
+        result.slope += change * smoothstep(from, to, u);
         slope = b.slope_after;
     }
     return result;
 }
 
 double stretch(const axis_stretch& a, double u) {
-    if (a.mirrored && u < 0.0) return -stretch_from_zero(a, -u);
-    return stretch_from_zero(a, u);
+    if (a.mirrored && u < 0.0) return -stretch_from_zero(a, -u).value;
+    return stretch_from_zero(a, u).value;
 }
 
 double slope(const axis_stretch& a, double u) {
-    return slope_at(a, a.mirrored && u < 0.0 ? -u : u);
+    return stretch_from_zero(a, a.mirrored && u < 0.0 ? -u : u).slope;
 }
 
 bool is_identity(const axis_stretch& a) {

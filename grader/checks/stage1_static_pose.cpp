@@ -1,53 +1,132 @@
-// Stage 1. Static pose: compose_pose on the model's six poses and on random ones.
+// Stage 1. Static pose: compose_pose on the model's poses and on random ones. A wrong result is
+// explained, where it can be, by the way of composing that gives it, part by part.
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
-#include <functional>
-
 namespace grader {
 namespace {
 
 using globals = std::vector<bone_pose>;
-using composer = std::function<globals(const std::vector<bone>&, const pose&)>;
 
-// Composition with a chosen way of combining parent and child: the known mistakes differ here.
-composer chain(std::function<bone_pose(const bone_pose& parent, const bone_pose& local)> combine) {
-    return [combine](const std::vector<bone>& bones, const pose& local) {
-        globals g(bones.size());
-        for (std::size_t i = 0; i < bones.size(); ++i)
-            g[i] = bones[i].parent_id < 0 ? local[i] : combine(g[bones[i].parent_id], local[i]);
-        return g;
-    };
-}
-
-bone_pose without_scale(const bone_pose& a, const bone_pose& b) {
-    return {a.rotation * b.rotation, 1.f, a.rotation * b.translation + a.translation};
-}
-
-struct mistake {
-    const char* diagnosis;
-    composer predict;
+// How a bone's computed transform may be made from its parent's (a) and its own from the pose (b),
+// right or in one of the ways students get it wrong; each part of the transform on its own.
+const std::vector<const char*> parent_sources{
+    "",
+    "the parent's transform is taken from the pose (pose[parent]), not its computed one (result[parent]): "
+    "the "
+    "chain stops one level up",
+    "the previous bone (result[i - 1]) is used, not the parent (bones[i].parent_id)",
+    "the root is not copied from the pose: it stays the identity; a bone with parent_id == -1 takes pose[i]",
+};
+const std::vector<const char*> rotation_ways{
+    "", "the rotations are multiplied in the wrong order: parent * local, not local * parent",
+    "the parent's rotation is not applied"};
+const std::vector<const char*> scale_ways{
+    "", "the parent's scale is not applied",
+    "the scale is ignored when composing: bone_pose's operator* multiplies the "
+    "scales too"};
+const std::vector<const char*> translation_ways{
+    "",
+    "the parent's scale is not applied to the translation: a * b moves by a.scale * rotate(a.rotation, "
+    "b.translation) + a.translation",
+    "the translation is not rotated by the parent",
+    "the translation is neither rotated nor scaled by the parent",
+    "the parent's translation is not added",
+    "the parent's translation is not applied (only the bone's own)",
+    "the translations are composed the wrong way round: the child's transform is applied to the parent's "
+    "translation",
 };
 
-const std::vector<mistake>& known_mistakes() {
-    static const std::vector<mistake> list{
-        {"the parent is multiplied on the wrong side: use result[parent] * pose[i], not pose[i] * "
-         "result[parent]",
-         chain([](const bone_pose& parent, const bone_pose& local) { return local * parent; })},
-        {"no hierarchy: each bone keeps its own transform from the pose; multiply it on the left by the "
-         "parent's "
-         "computed transform",
-         chain([](const bone_pose&, const bone_pose& local) { return local; })},
-        {"the scale is ignored when composing: bone_pose's operator* multiplies the scales too",
-         [](const std::vector<bone>& bones, const pose& local) {
-             pose unscaled = local;
-             for (bone_pose& p : unscaled) p.scale = 1.f;
-             return chain(without_scale)(bones, unscaled);
-         }},
-    };
-    return list;
+struct composition_rule {
+    std::size_t parent = 0, rotation = 0, scale = 0, translation = 0;
+};
+
+bone_pose combine(const bone_pose& a, const bone_pose& b, const composition_rule& rule) {
+    bone_pose r;
+    r.rotation = rule.rotation == 0   ? a.rotation * b.rotation
+                 : rule.rotation == 1 ? b.rotation * a.rotation
+                                      : b.rotation;
+    r.scale = rule.scale == 0 ? a.scale * b.scale : rule.scale == 1 ? b.scale : 1.f;
+    switch (rule.translation) {
+    case 0:
+        r.translation = a.scale * (a.rotation * b.translation) + a.translation;
+        break;
+    case 1:
+        r.translation = a.rotation * b.translation + a.translation;
+        break;
+    case 2:
+        r.translation = a.scale * b.translation + a.translation;
+        break;
+    case 3:
+        r.translation = b.translation + a.translation;
+        break;
+    case 4:
+        r.translation = a.scale * (a.rotation * b.translation);
+        break;
+    case 5:
+        r.translation = b.translation;
+        break;
+    default:
+        r.translation = b.scale * (b.rotation * a.translation) + b.translation;
+        break;
+    }
+    return r;
+}
+
+globals compose_by(const std::vector<bone>& bones, const pose& local, const composition_rule& rule) {
+    globals g(bones.size());
+    for (std::size_t i = 0; i < bones.size(); ++i) {
+        bone_pose own = local[i];
+        if (rule.scale == 2) own.scale = 1.f;
+        const int parent = bones[i].parent_id;
+        if (parent < 0) {
+            g[i] = rule.parent == 3 ? bone_pose{} : own;
+            continue;
+        }
+        bone_pose up = rule.parent == 1 ? local[parent] : rule.parent == 2 ? g[i - 1] : g[parent];
+        if (rule.scale == 2) up.scale = 1.f;
+        g[i] = combine(up, own, rule);
+    }
+    return g;
+}
+
+// Names the rule's wrong parts; the mistakes with a name of their own first.
+std::string rule_text(const composition_rule& r) {
+    if (r.parent == 0 && r.rotation == 1 && r.scale == 0 && r.translation == 6)
+        return "the parent is multiplied on the wrong side: use result[parent] * pose[i], not pose[i] * "
+               "result[parent]";
+    if (r.parent == 0 && r.rotation == 2 && r.scale == 1 && r.translation == 5)
+        return "no hierarchy: each bone keeps its own transform from the pose; multiply it on the left by "
+               "the "
+               "parent's computed transform";
+    std::string text;
+    for (const char* part : {parent_sources[r.parent], rotation_ways[r.rotation], scale_ways[r.scale],
+                             translation_ways[r.translation]})
+        if (*part) text += (text.empty() ? "" : "; ") + std::string(part);
+    return text;
+}
+
+// The wrong rule that gives the student's results for every pose, if one does; the one with
+// the fewest wrong parts.
+std::string composition_diagnosis(const std::vector<bone>& bones, const std::vector<pose>& poses,
+                                  const std::vector<globals>& got, float tolerance) {
+    std::string best;
+    int fewest = 5;
+    for (std::size_t p = 0; p < parent_sources.size(); ++p)
+        for (std::size_t r = 0; r < rotation_ways.size(); ++r)
+            for (std::size_t s = 0; s < scale_ways.size(); ++s)
+                for (std::size_t t = 0; t < translation_ways.size(); ++t) {
+                    const int wrong = (p != 0) + (r != 0) + (s != 0) + (t != 0);
+                    if (wrong == 0 || wrong >= fewest) continue;
+                    const composition_rule rule{p, r, s, t};
+                    bool fits = true;
+                    for (std::size_t k = 0; k < poses.size() && fits; ++k)
+                        fits = largest_difference(compose_by(bones, poses[k], rule), got[k]) <= tolerance;
+                    if (fits) best = rule_text(rule), fewest = wrong;
+                }
+    return best;
 }
 
 std::vector<globals> read_globals(const std::string& payload, std::size_t count) {
@@ -71,7 +150,7 @@ std::string fixed_pose_diagnosis(const std::vector<globals>& got, const std::vec
     for (std::size_t k = 1; k < got.size(); ++k)
         if (largest_difference(got[k], got[0]) > tolerance) return {};
     for (std::size_t k = 0; k < poses.size(); ++k)
-        if (largest_difference(got[0], chain(std::multiplies<>())(bones, poses[k])) <= tolerance)
+        if (largest_difference(got[0], compose_by(bones, poses[k], {})) <= tolerance)
             return "always uses poses[" + std::to_string(k) +
                    "]: compose the pose passed in as `pose` instead";
     return "gives the same transforms whatever pose it is given: compose the pose passed in as `pose`";
@@ -113,12 +192,15 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
         if (bone < 0) continue;
         if (all_identity(got)) return failed(result, verdict::not_implemented, "not implemented yet", {});
         std::vector<std::string> details;
-        const std::string which =
-            k < 6 ? "poses[" + std::to_string(k) + "]" : "random pose " + std::to_string(k - 5);
+        const std::size_t model_poses = context.human.poses.size();
+        const std::string which = k < model_poses ? "poses[" + std::to_string(k) + "]"
+                                                  : "random pose " + std::to_string(k - model_poses + 1);
         if (got[k].size() != bones.size()) {
             return failed(result, verdict::fail,
                           "returns " + std::to_string(got[k].size()) + " transforms for " +
-                              std::to_string(bones.size()) + " bones: one per bone is expected",
+                              std::to_string(bones.size()) +
+                              " bones: one per bone is expected (is a bone count written into the code? use "
+                              "bones.size())",
                           {"first seen with " + which});
         }
         details.push_back("first wrong: " + which + ", bone " + std::to_string(bone) + " (parent " +
@@ -128,13 +210,7 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
             details.push_back(line);
         details.push_back("tolerance: " + number(tolerance) + " on each entry of the bone's 4x4 matrix");
         std::string diagnosis = fixed_pose_diagnosis(got, poses, bones, tolerance);
-        for (const mistake& m : known_mistakes()) {
-            if (!diagnosis.empty()) break;
-            bool matches = true;
-            for (std::size_t j = 0; j < poses.size() && matches; ++j)
-                matches = largest_difference(m.predict(bones, poses[j]), got[j]) <= tolerance;
-            if (matches) diagnosis = m.diagnosis;
-        }
+        if (diagnosis.empty()) diagnosis = composition_diagnosis(bones, poses, got, tolerance);
         if (diagnosis.empty()) diagnosis = "the composed transforms differ from the reference's";
         return failed(result, verdict::fail, diagnosis, details);
     }

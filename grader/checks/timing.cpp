@@ -128,11 +128,13 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
     return a;
 }
 
-std::vector<float> rate_times(const grader_config& config) {
+std::vector<float> rate_times(const grader_config& config, int pose_count) {
     // Small times first: at 0.01 even a rate of hundreds of poses per unit has not wrapped yet.
     // Large ones make a pose count written into the code show at any rate.
     std::vector<float> times{0.01f, 0.03f, 0.1f, 0.2f, 0.3f,   0.45f, 0.7f,
                              0.9f,  1.7f,  2.2f, 3.3f, 37.45f, 91.3f};
+    times.push_back(static_cast<float>(pose_count) - 0.4f);
+    times.push_back(static_cast<float>(pose_count) + 0.2f);
     times.insert(times.end(), config.times.begin(), config.times.end());
     return times;
 }
@@ -249,7 +251,7 @@ easing_answers ask_easing(const grading_context& context) {
 
 rate_answers ask_rate(const grading_context& context, int pose_count) {
     rate_answers a;
-    a.times = rate_times(context.config);
+    a.times = rate_times(context.config, static_cast<int>(context.human.poses.size()));
     a.pose_count = pose_count;
     fw::byte_writer request;
     request.i32(pose_count);

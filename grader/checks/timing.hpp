@@ -43,8 +43,9 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
 
 // ---- The pose rate (stage 4) ------------------------------------------------------------------
 
-// The times choose_poses is asked at: a few small ones that tell the rate, then the set times.
-std::vector<float> rate_times(const grader_config& config);
+// The times choose_poses is asked at: a few small ones that tell the rate, two around the wrap from
+// the last pose to the first, then the set times.
+std::vector<float> rate_times(const grader_config& config, int pose_count);
 
 // The poses and parameter at `time` for `rate` poses per time unit: current = floor(rate * time)
 // mod pose_count, next the one after it, t the fraction. Computed in double precision.

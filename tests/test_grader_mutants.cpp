@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 namespace {
@@ -169,6 +170,33 @@ void expect_no_side_effects(const json& c, const std::map<std::string, std::stri
     }
 }
 
+std::string trimmed(std::string s) {
+    const auto first = s.find_first_not_of(' ');
+    return first == std::string::npos ? std::string() : s.substr(first, s.find_last_not_of(' ') - first + 1);
+}
+
+// The report never misleads: no detail shows an expected value equal to the value it got (the
+// numbers are printed with the digits it takes to tell them apart), and a diagnosis says
+// "nothing ..." only of a mutant made to do nothing there.
+void expect_no_misleading_words(const json& c, const json& report) {
+    static const std::regex pair("expected (.+), got (.+)$");
+    for (const json& check : report["checks"]) {
+        const auto details = check["details"].get<std::vector<std::string>>();
+        for (std::size_t i = 0; i < details.size(); ++i) {
+            std::smatch m;
+            if (std::regex_search(details[i], m, pair))
+                EXPECT_NE(trimmed(m[1]), trimmed(m[2])) << check["id"] << ": " << details[i];
+            if (details[i].rfind("expected ", 0) == 0 && i + 1 < details.size() &&
+                details[i + 1].rfind("got ", 0) == 0)
+                EXPECT_NE(trimmed(details[i].substr(9)), trimmed(details[i + 1].substr(4)))
+                    << check["id"] << ": " << details[i] << " / " << details[i + 1];
+        }
+        if (check["diagnosis"].get<std::string>().find("nothing") != std::string::npos)
+            EXPECT_NE(c["diagnosis"].get<std::string>().find("nothing"), std::string::npos)
+                << check["id"] << " says \"nothing\" of " << c["name"] << ": " << check["diagnosis"];
+    }
+}
+
 class Mutant : public testing::TestWithParam<std::string> {};
 
 TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
@@ -182,6 +210,7 @@ TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
     expect_no_side_effects(c, before, g);
+    expect_no_misleading_words(c, g.report);
     const std::vector<std::string> failing = c.contains("stages")
                                                  ? c["stages"].get<std::vector<std::string>>()
                                                  : std::vector<std::string>{c["stage"]};

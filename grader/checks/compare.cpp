@@ -33,18 +33,19 @@ int first_difference(const std::vector<bone_pose>& a, const std::vector<bone_pos
     return a.size() == b.size() ? -1 : static_cast<int>(std::min(a.size(), b.size()));
 }
 
-std::string number(float v) {
+std::string number(float v, int digits) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.4g", static_cast<double>(v));
+    std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(v));
     return text;
 }
 
-std::string describe(const glm::vec3& v) {
-    return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")";
+std::string describe(const glm::vec3& v, int digits) {
+    return "(" + number(v.x, digits) + ", " + number(v.y, digits) + ", " + number(v.z, digits) + ")";
 }
 
-static std::string describe(const glm::quat& q) {
-    return "(" + number(q.w) + ", " + number(q.x) + ", " + number(q.y) + ", " + number(q.z) + ")";
+std::string describe(const glm::quat& q, int digits) {
+    return "(" + number(q.w, digits) + ", " + number(q.x, digits) + ", " + number(q.y, digits) + ", " +
+           number(q.z, digits) + ")";
 }
 
 std::vector<std::string> describe_difference(const bone_pose& expected, const bone_pose& got,
@@ -55,21 +56,18 @@ std::vector<std::string> describe_difference(const bone_pose& expected, const bo
         std::max({std::abs(e.w - g.w), std::abs(e.x - g.x), std::abs(e.y - g.y), std::abs(e.z - g.z)});
     const float negated =
         std::max({std::abs(e.w + g.w), std::abs(e.x + g.x), std::abs(e.y + g.y), std::abs(e.z + g.z)});
-    if (!(std::min(same, negated) <= tolerance))
-        lines.push_back("rotation wxyz: expected " + describe(e) + ", got " + describe(g));
+    if (!(std::min(same, negated) <= tolerance)) lines.push_back("rotation wxyz: " + expected_got(e, g));
     if (!(std::abs(expected.scale - got.scale) <= tolerance))
-        lines.push_back("scale: expected " + number(expected.scale) + ", got " + number(got.scale));
+        lines.push_back("scale: " + expected_got(expected.scale, got.scale));
     if (!(glm::length(expected.translation - got.translation) <= tolerance))
-        lines.push_back("translation: expected " + describe(expected.translation) + ", got " +
-                        describe(got.translation));
-    if (lines.empty()) lines.push_back("expected " + describe(expected) + ", got " + describe(got));
+        lines.push_back("translation: " + expected_got(expected.translation, got.translation));
+    if (lines.empty()) lines.push_back(expected_got(expected, got));
     return lines;
 }
 
-std::string describe(const bone_pose& p) {
-    return "rotation wxyz (" + number(p.rotation.w) + ", " + number(p.rotation.x) + ", " +
-           number(p.rotation.y) + ", " + number(p.rotation.z) + "), scale " + number(p.scale) +
-           ", translation " + describe(p.translation);
+std::string describe(const bone_pose& p, int digits) {
+    return "rotation wxyz " + describe(p.rotation, digits) + ", scale " + number(p.scale, digits) +
+           ", translation " + describe(p.translation, digits);
 }
 
 } // namespace grader

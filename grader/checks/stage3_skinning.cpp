@@ -287,8 +287,7 @@ check_result check_stage3(const grading_context& context,
                           std::to_string(input.bone_id[1]) + ", weights " +
                           std::to_string(input.bone_weight[0]) + "/255, " +
                           std::to_string(input.bone_weight[1]) + "/255) in " + which);
-        details.push_back(std::string(what[part]) + ": expected " + describe(want) + ", got " +
-                          describe(seen));
+        details.push_back(std::string(what[part]) + ": " + expected_got(want, seen));
     }
     details.push_back("tolerance: " + number(tol[0]) + " for positions, " + number(tol[1]) +
                       " for unit normals");

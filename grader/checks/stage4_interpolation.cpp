@@ -15,8 +15,9 @@
 namespace grader {
 namespace {
 
-std::string describe(const pose_blend& b) {
-    return "current " + std::to_string(b.current) + ", next " + std::to_string(b.next) + ", t " + number(b.t);
+std::string describe(const pose_blend& b, int digits = 4) {
+    return "current " + std::to_string(b.current) + ", next " + std::to_string(b.next) + ", t " +
+           number(b.t, digits);
 }
 
 // The fixed number of poses the answers wrap around at, when it is not `pose_count`: the count
@@ -226,7 +227,8 @@ std::string choice_problem(const grading_context& context, const rate_answers& m
             if (problem.empty()) continue;
             details = {"choose_poses, first wrong at time " + number(a->times[i]) + " (" +
                            std::to_string(a->pose_count) + " poses, " + describe_rate(k) + ")",
-                       "expected " + describe(want), "got      " + describe(a->blends[i])};
+                       expected_got(want, a->blends[i],
+                                    [](const pose_blend& b, int digits) { return describe(b, digits); })};
             return problem;
         }
     }

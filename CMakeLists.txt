@@ -19,6 +19,15 @@ cmake_dependent_option(SKINNING_BUILD_SLIDES "The slides' figures and PDFs (targ
   "NOT SKINNING_SANITIZE;NOT SKINNING_FUZZ" OFF)
 
 add_compile_options(-Wall -Wextra)
+# glm::quat stores (w, x, y, z) in memory, as in the course's own GLM (the 2021 starter): the order
+# the shader's vec4 takes, so that glUniform4fv(location, 1, &q[0]) or glm::value_ptr(q) uploads a
+# rotation correctly, as the course taught. Debian's GLM stores (x, y, z, w) unless told; its
+# constructor is quat(w, x, y, z) either way. Every target gets it here; the grader's compile of a
+# submission gets it through its recipe (grader/CMakeLists.txt); framework/math/bone_pose.hpp checks.
+set(SKINNING_GLM_DEFINITIONS GLM_FORCE_QUAT_DATA_WXYZ)
+add_compile_definitions(${SKINNING_GLM_DEFINITIONS})
+# The same as compiler flags, for the compiles that CMake does not run (the recipe, a test).
+list(TRANSFORM SKINNING_GLM_DEFINITIONS PREPEND -D OUTPUT_VARIABLE SKINNING_GLM_FLAGS)
 if(SKINNING_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

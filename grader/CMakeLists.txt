@@ -33,7 +33,7 @@ get_target_property(glm_includes glm::glm INTERFACE_INCLUDE_DIRECTORIES)
 list(REMOVE_ITEM glm_includes /usr/include) # a system directory: -I would break #include_next
 set(recipe_flags -O1)
 set(recipe_lines "compiler=${CMAKE_CXX_COMPILER}")
-foreach(flag -std=c++20 -Wall -Wextra -fPIC -shared ${recipe_flags})
+foreach(flag -std=c++20 -Wall -Wextra -fPIC -shared ${recipe_flags} ${SKINNING_GLM_FLAGS})
   string(APPEND recipe_lines "\nflag=${flag}")
 endforeach()
 foreach(dir ${framework_includes} ${glm_includes})

@@ -31,6 +31,16 @@ if(NOT SKINNING_SANITIZE)
   set_tests_properties(handout_commands PROPERTIES TIMEOUT 3600 RUN_SERIAL ON LABELS handout
     ENVIRONMENT CMAKE_BUILD_PARALLEL_LEVEL=2)
 endif()
+# The check in framework/math/bone_pose.hpp that glm::quat stores (w, x, y, z): the project's compiler
+# on a file that includes stages.hpp must stop with the check's message without the GLM definitions,
+# and compile with them (so that the failure is the check's, not a broken command line).
+# PASS_REGULAR_EXPRESSION alone, not with WILL_FAIL, which would invert the match.
+set(quat_layout_compile ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/framework
+  ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/quat_layout.cpp)
+add_test(NAME quat_layout_check_fires COMMAND ${quat_layout_compile})
+set_tests_properties(quat_layout_check_fires PROPERTIES
+  PASS_REGULAR_EXPRESSION "glm::quat must store \\(w, x, y, z\\) in memory: compile with -DGLM_FORCE_QUAT_DATA_WXYZ")
+add_test(NAME quat_layout_check_passes COMMAND ${quat_layout_compile} ${SKINNING_GLM_FLAGS})
 skinning_test(test_loader LIBS skinning_core GTest::gmock)
 skinning_test(test_human_assets LIBS make_human_lib skinning_core)
 skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)

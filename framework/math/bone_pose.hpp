@@ -4,6 +4,17 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cstddef>
+
+// The course's GLM kept a quaternion in memory as (w, x, y, z), the order of the shader's vec4, and
+// students upload it that way (glUniform4fv with &q[0] or glm::value_ptr(q)). Debian's GLM does so
+// only with GLM_FORCE_QUAT_DATA_WXYZ (CMakeLists.txt defines it); without it such correct code
+// would send (x, y, z, w) and fail stage 2. Every student file includes this header.
+static_assert(offsetof(glm::quat, w) == 0 && offsetof(glm::quat, x) == sizeof(float) &&
+                  offsetof(glm::quat, y) == 2 * sizeof(float) && offsetof(glm::quat, z) == 3 * sizeof(float),
+              "glm::quat must store (w, x, y, z) in memory: compile with -DGLM_FORCE_QUAT_DATA_WXYZ "
+              "(the project's CMakeLists.txt defines it), with a GLM that honours it (0.9.9.8 does)");
+
 struct bone_pose {
     glm::quat rotation{1.f, 0.f, 0.f, 0.f}; // glm::quat(w, x, y, z)
     float scale = 1.f;                      // one uniform scale, as in the course's data

@@ -44,8 +44,9 @@ bone_uniform_locations find_bone_uniforms(GLuint program) {
 // TODO Stage 2. Bone uniforms (continued).
 // At render time set the uniforms of every bone from the computed transforms:
 // glUniform4f for the rotation, glUniform3f for the translation, glUniform1f for the scale.
-// N.B. the quaternion goes in the order (w, x, y, z): glm::quat stores x, y, z, w, so name the
-// components (q.w, q.x, q.y, q.z) instead of passing its memory.
+// N.B. the quaternion goes in the order (w, x, y, z), the order in which glm::quat keeps it in memory
+// too. Either name the components, glUniform4f(location, q.w, q.x, q.y, q.z), or pass its memory,
+// glUniform4fv(location, 1, &q[0]) (or glm::value_ptr(q), from <glm/gtc/type_ptr.hpp>).
 void upload_bone_uniforms(const bone_uniform_locations& locations, const std::vector<bone_pose>& bone_poses) {
     (void)locations;
     (void)bone_poses;

@@ -1,6 +1,7 @@
 // The windowed programs under a virtual X server (Xvfb): they open a GL 3.3 core window, draw a
-// few frames, save the last one and exit cleanly.
+// few frames, save the last one and exit cleanly. And the window's time, which needs no display.
 
+#include "app/window_run.hpp"
 #include "gl/image_file.hpp"
 #include "support/image_checks.hpp"
 #include "support/run_program.hpp"
@@ -38,6 +39,21 @@ TEST(Window, ReferenceOpensDrawsAndExits) {
 
 TEST(Window, StudentSkeletonOpensDrawsAndExits) {
     expect_window_shows_figure(STUDENT_PROGRAM, "student");
+}
+
+// A student's floor(time) % 6 indexes out of range at a negative time: `,` stops at 0.
+TEST(WindowTime, StepsBackToZeroAndNoFurther) {
+    EXPECT_EQ(fw::advance_time(0.0, -0.1), 0.0);
+    EXPECT_EQ(fw::advance_time(0.05, -0.1), 0.0);
+    EXPECT_EQ(fw::advance_time(0.0, -1e9), 0.0);
+    EXPECT_DOUBLE_EQ(fw::advance_time(0.25, -0.1), 0.15);
+}
+
+TEST(WindowTime, StepsForwardAndRunsWithTheClock) {
+    EXPECT_DOUBLE_EQ(fw::advance_time(0.0, 0.1), 0.1);
+    EXPECT_DOUBLE_EQ(fw::advance_time(5.95, 0.1), 6.05);
+    EXPECT_DOUBLE_EQ(fw::advance_time(1.0, 1.0 / 60), 1.0 + 1.0 / 60);
+    EXPECT_EQ(fw::advance_time(3.0, 0.0), 3.0);
 }
 
 } // namespace

@@ -61,10 +61,10 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         s.camera.zoom(1.1f);
         break;
     case GLFW_KEY_COMMA:
-        s.time -= 0.1;
+        s.time = advance_time(s.time, -0.1);
         break;
     case GLFW_KEY_PERIOD:
-        s.time += 0.1;
+        s.time = advance_time(s.time, 0.1);
         break;
     case GLFW_KEY_S:
         s.draw.skeleton = !s.draw.skeleton;
@@ -156,7 +156,7 @@ int run_window(const model& m, const app_options& options, const std::string& ti
     double fps = 0.0;
     while (!glfwWindowShouldClose(window.handle)) {
         const double now = glfwGetTime();
-        if (!state.paused) state.time += now - last;
+        if (!state.paused) state.time = advance_time(state.time, now - last);
         last = now;
 
         int width = 0, height = 0;

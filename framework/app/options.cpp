@@ -28,7 +28,12 @@ std::vector<float> parse_times(const std::string& text, const std::string& flag)
     std::vector<float> times;
     std::istringstream items(text);
     std::string item;
-    while (std::getline(items, item, ',')) times.push_back(parse_float(item, flag));
+    while (std::getline(items, item, ',')) {
+        times.push_back(parse_float(item, flag));
+        // As in the window (fw::advance_time): a student's choose_poses need not handle a negative time.
+        if (times.back() < 0.f)
+            throw usage_error(flag + ": '" + item + "' is negative; the animation starts at 0");
+    }
     if (times.empty()) throw usage_error(flag + ": give at least one time, e.g. 0,1.5,2.25");
     return times;
 }

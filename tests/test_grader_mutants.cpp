@@ -184,16 +184,19 @@ void expect_no_misleading_words(const json& c, const json& report) {
         const auto details = check["details"].get<std::vector<std::string>>();
         for (std::size_t i = 0; i < details.size(); ++i) {
             std::smatch m;
-            if (std::regex_search(details[i], m, pair))
+            if (std::regex_search(details[i], m, pair)) {
                 EXPECT_NE(trimmed(m[1]), trimmed(m[2])) << check["id"] << ": " << details[i];
+            }
             if (details[i].rfind("expected ", 0) == 0 && i + 1 < details.size() &&
-                details[i + 1].rfind("got ", 0) == 0)
+                details[i + 1].rfind("got ", 0) == 0) {
                 EXPECT_NE(trimmed(details[i].substr(9)), trimmed(details[i + 1].substr(4)))
                     << check["id"] << ": " << details[i] << " / " << details[i + 1];
+            }
         }
-        if (check["diagnosis"].get<std::string>().find("nothing") != std::string::npos)
+        if (check["diagnosis"].get<std::string>().find("nothing") != std::string::npos) {
             EXPECT_NE(c["diagnosis"].get<std::string>().find("nothing"), std::string::npos)
                 << check["id"] << " says \"nothing\" of " << c["name"] << ": " << check["diagnosis"];
+        }
     }
 }
 

@@ -45,6 +45,7 @@ json crash_mutants(const json& all) {
                               {"stage", stage},
                               {"verdict", "error"},
                               {"diagnosis", crash["diagnosis"]},
+                              {"crashes_as", kind},
                               {"edits", edits}});
         }
     return result;
@@ -119,11 +120,14 @@ struct graded {
     json report;
 };
 
-graded grade(const fs::path& folder, const fs::path& dir, const json& config = nullptr) {
+// `model`: the model folder relative to the project, or empty for the grader's default.
+graded grade(const fs::path& folder, const fs::path& dir, const json& config = nullptr,
+             const std::string& model = "") {
     std::string options;
+    if (!model.empty()) options = " --model " + quoted((source_dir / model).string());
     if (!config.is_null()) {
         std::ofstream(dir / "config.json") << config.dump();
-        options = " --config " + quoted((dir / "config.json").string());
+        options += " --config " + quoted((dir / "config.json").string());
     }
     const auto r =
         test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
@@ -140,6 +144,9 @@ const json& check(const json& report, const std::string& id) {
     ADD_FAILURE() << "no check " << id;
     return none;
 }
+
+// The second model (assets/short_human): another bone count, 8 poses, bones in another order.
+const char* const second_model = "assets/short_human";
 
 const std::vector<std::string> stage_ids{"stage1", "stage2", "stage3", "stage4", "stage5"};
 
@@ -202,13 +209,14 @@ void expect_no_misleading_words(const json& c, const json& report) {
 
 class Mutant : public testing::TestWithParam<std::string> {};
 
-TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
-    const json& c = find("mutants", GetParam());
-    const fs::path dir = fresh_dir(GetParam());
+// Grades the case on `model` and expects it to fail exactly its own stages with its diagnosis.
+void expect_fails_its_own_stages(const json& c, const std::string& model) {
+    const std::string name = c["name"];
+    const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model"));
     const auto before = snapshot(c);
-    const graded g = grade(make_submission(c, dir), dir, c.value("config", json()));
+    const graded g = grade(make_submission(c, dir), dir, c.value("config", json()), model);
     if (c.contains("needs") && !protected_by(g.report, c["needs"])) {
-        GTEST_SKIP() << GetParam() << " needs " << c["needs"]
+        GTEST_SKIP() << name << " needs " << c["needs"]
                      << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
@@ -227,11 +235,15 @@ TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
                 << "\nexpected it to mention: " << c["diagnosis"];
             EXPECT_LT(result["points"].get<double>(), result["max_points"].get<double>());
         } else {
-            EXPECT_EQ(result["verdict"], "pass") << id << " should not be affected by " << GetParam() << ":\n"
+            EXPECT_EQ(result["verdict"], "pass") << id << " should not be affected by " << name << ":\n"
                                                  << g.output;
         }
     }
-    if (!HasFailure()) fs::remove_all(dir);
+    if (!testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
+    expect_fails_its_own_stages(find("mutants", GetParam()), "");
 }
 
 // Named by the case, so that ctest and a failure say which submission it was.
@@ -240,6 +252,32 @@ std::string case_name(const testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Submissions, Mutant, testing::ValuesIn(names("mutants")), case_name);
+
+// The second model (assets/short_human: another bone count, 8 poses, bones in another order):
+// every mistake shows there as on the first, and so do the mistakes that only a model unlike the
+// course's shows (a bone or pose count written into the code): the `second_model` cases.
+std::vector<std::string> second_model_cases() {
+    std::vector<std::string> result;
+    for (const json& c : cases()["mutants"])
+        if (!c.contains("crashes_as") && !c.contains("first_model_only")) result.push_back(c["name"]);
+    for (const json& c : cases()["second_model"]) result.push_back(c["name"]);
+    return result;
+}
+
+const json& find_any(const std::string& name) {
+    for (const char* list : {"mutants", "second_model"})
+        for (const json& c : cases()[list])
+            if (c["name"] == name) return c;
+    throw std::runtime_error("no case " + name);
+}
+
+class MutantOnTheSecondModel : public testing::TestWithParam<std::string> {};
+
+TEST_P(MutantOnTheSecondModel, FailsExactlyItsOwnStageWithTheDiagnosis) {
+    expect_fails_its_own_stages(find_any(GetParam()), second_model);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(second_model_cases()), case_name);
 
 class CorrectVariant : public testing::TestWithParam<std::string> {};
 
@@ -256,6 +294,21 @@ TEST_P(CorrectVariant, GetsFullMarks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariant, testing::ValuesIn(names("correct")), case_name);
+
+class CorrectVariantOnTheSecondModel : public testing::TestWithParam<std::string> {};
+
+TEST_P(CorrectVariantOnTheSecondModel, GetsFullMarks) {
+    const json& c = find("correct", GetParam());
+    const fs::path dir = fresh_dir(GetParam() + "-second-model");
+    const graded g = grade(make_submission(c, dir), dir, nullptr, second_model);
+    EXPECT_EQ(g.exit_code, 0) << g.output;
+    EXPECT_EQ(g.report["model"]["poses"], 8) << g.output;
+    for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariantOnTheSecondModel, testing::ValuesIn(names("correct")),
+                         case_name);
 
 TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path dir = fresh_dir("skeleton");

@@ -264,10 +264,15 @@ check_result check_stage3(const grading_context& context,
             return rule[part] ? rule_text(*rule[part], part == 1)
                               : std::string("they differ from the reference's");
         };
+        // A mistake in one part is named first; that the other part is right comes last.
+        const auto named = [&](int part) {
+            const std::string text = said(part), word = part == 1 ? "normal" : "position";
+            return text.find(word) == std::string::npos ? word + "s: " + text : text;
+        };
         if (wrong[0].first < 0)
-            diagnosis = "normals only (the positions are right): " + said(1);
+            diagnosis = named(1) + "; the positions are right";
         else if (wrong[1].first < 0)
-            diagnosis = "positions only (the normals are right): " + said(0);
+            diagnosis = named(0) + "; the normals are right";
         else
             diagnosis = "positions: " + said(0) + "; normals: " + said(1);
     }

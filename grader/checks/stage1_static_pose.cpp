@@ -5,6 +5,8 @@
 #include "checks/compare.hpp"
 #include "runner/wire.hpp"
 
+#include <cmath>
+
 namespace grader {
 namespace {
 
@@ -129,6 +131,13 @@ std::string composition_diagnosis(const std::vector<bone>& bones, const std::vec
     return best;
 }
 
+bool finite(const bone_pose& p) {
+    const glm::quat& q = p.rotation;
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) &&
+           std::isfinite(p.scale) && std::isfinite(p.translation.x) && std::isfinite(p.translation.y) &&
+           std::isfinite(p.translation.z);
+}
+
 std::vector<globals> read_globals(const std::string& payload, std::size_t count) {
     wire_reader in(payload);
     std::vector<globals> result(in.u32());
@@ -209,7 +218,13 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
              describe_difference(reference_globals[k][bone], got[k][bone], tolerance))
             details.push_back(line);
         details.push_back("tolerance: " + number(tolerance) + " on each entry of the bone's 4x4 matrix");
-        std::string diagnosis = fixed_pose_diagnosis(got, poses, bones, tolerance);
+        std::string diagnosis;
+        if (!finite(got[k][bone]))
+            diagnosis =
+                "bone " + std::to_string(bone) +
+                " holds a number that is not finite (NaN or infinity): look for a division by zero, or a "
+                "sqrt or acos of a value out of range";
+        if (diagnosis.empty()) diagnosis = fixed_pose_diagnosis(got, poses, bones, tolerance);
         if (diagnosis.empty()) diagnosis = composition_diagnosis(bones, poses, got, tolerance);
         if (diagnosis.empty()) diagnosis = "the composed transforms differ from the reference's";
         return failed(result, verdict::fail, diagnosis, details);

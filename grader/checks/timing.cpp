@@ -218,11 +218,11 @@ pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose
         if (cycles < 0 || std::abs(unwrapped - predicted) > 0.25) break;
         rate = unwrapped / time;
     }
-    if (!(rate > 0)) return {};
+    if (!(rate > 0) || !std::isfinite(rate)) return {};
     rate = snapped(rate);
     for (std::size_t i : order)
-        if (cycle_distance(answers[i], rate, times[i], pose_count) >
-            parameter_tolerance(rate, times[i], tolerance))
+        if (!(cycle_distance(answers[i], rate, times[i], pose_count) <=
+              parameter_tolerance(rate, times[i], tolerance)))
             return {};
     return {true, rate};
 }

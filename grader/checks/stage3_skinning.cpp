@@ -33,7 +33,11 @@ std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std
     if (in.u32() != sets || in.u32() != vertices) throw wire_error("wrong counts in the reply");
     std::vector<frame> result(sets, frame(vertices));
     for (frame& f : result)
-        for (skinned& v : f) v.position = in.vec3(), v.normal = in.vec3();
+        for (skinned& v : f) {
+            v.position = in.vec3(), v.normal = in.vec3();
+            // The fragment shader normalises what it gets: a shader that leaves that to it is right.
+            if (const float length = glm::length(v.normal); length > 0.f) v.normal /= length;
+        }
     in.expect_end();
     return result;
 }

@@ -304,9 +304,13 @@ check_result check_stage2(const grading_context& context) {
         break;
     }
     failed(result, verdict::fail, diagnosis, details);
-    // Work left undone (elements not looked up, bones not uploaded) costs its share; a wrong value
-    // or location costs the stage.
-    if (state.count(element::wrong) == 0)
+    // Elements not looked up (and so not uploaded) cost their share; anything else costs the stage:
+    // a bone or an array left out of the upload spoils every frame.
+    bool lookups_only = state.count(element::wrong) == 0;
+    for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < max_bones; ++i)
+            lookups_only &= state.value[a][i] != element::missing || state.location[a][i] == element::missing;
+    if (lookups_only)
         result.points =
             result.max_points * static_cast<double>(state.count(element::right)) / static_cast<double>(all);
     return result;

@@ -50,6 +50,12 @@ struct way {
     glm::vec3 (*move)(const bone_pose& b, const glm::vec3& v);
 };
 
+// The rotation a shader applies when it takes bone_rotation (w, x, y, z) for (x, y, z, w): its
+// "w" is z, its axis part (w, x, y).
+glm::quat misread(const glm::quat& q) {
+    return glm::quat(q.z, q.w, q.x, q.y);
+}
+
 const std::vector<way> point_ways{
     {"", [](const bone_pose& b, const glm::vec3& p) { return apply(b, p); }},
     {"the scale is ignored",
@@ -67,6 +73,11 @@ const std::vector<way> point_ways{
      [](const bone_pose& b, const glm::vec3& p) {
          return b.scale * (glm::conjugate(b.rotation) * p) + b.translation;
      }},
+    {"the quaternion is read as (x, y, z, w): bone_rotation holds (w, x, y, z), so its .x is w and .yzw the "
+     "axis part, as rotate() takes it",
+     [](const bone_pose& b, const glm::vec3& p) {
+         return b.scale * (misread(b.rotation) * p) + b.translation;
+     }},
 };
 
 const std::vector<way> normal_ways{
@@ -81,7 +92,13 @@ const std::vector<way> normal_ways{
      [](const bone_pose&, const glm::vec3& n) { return n; }},
     {"normals rotated the other way (the conjugate quaternion)",
      [](const bone_pose& b, const glm::vec3& n) { return b.scale * (glm::conjugate(b.rotation) * n); }},
+    {"normals rotated by the quaternion read as (x, y, z, w)",
+     [](const bone_pose& b, const glm::vec3& n) { return b.scale * (misread(b.rotation) * n); }},
 };
+
+// The same mistake in a bone's maths, as point_ways and normal_ways number it: a shader that
+// makes it for both gets the one name.
+const std::vector<std::pair<std::size_t, std::size_t>> same_way{{1, 1}, {6, 4}, {7, 5}};
 
 struct weighing {
     const char* name;
@@ -98,6 +115,12 @@ const std::vector<weighing> weighings{
      [](glm::vec2 w) { return glm::vec2(w.y, w.x); }},
     {"the second bone is left out: add in_bone_weight.y times the second bone's result",
      [](glm::vec2 w) { return glm::vec2(w.x, 0); }},
+    {"the weights are divided by 255 again: in_bone_weight is already normalised to [0, 1]",
+     [](glm::vec2 w) { return w / 255.f; }},
+    {"the first weight is used for both bones: in_bone_weight.y goes with in_bone_id.y",
+     [](glm::vec2 w) { return glm::vec2(w.x, w.x); }},
+    {"the second weight is used for both bones: in_bone_weight.x goes with in_bone_id.x",
+     [](glm::vec2 w) { return glm::vec2(w.y, w.y); }},
 };
 
 enum class model_place { after, missing, before };
@@ -109,6 +132,8 @@ const std::vector<std::pair<model_place, const char*>> point_model_places{
 const std::vector<std::pair<model_place, const char*>> normal_model_places{
     {model_place::after, ""},
     {model_place::missing, "the model matrix is missing: apply mat3(model) after the skeletal transforms"},
+    {model_place::before,
+     "the model matrix is applied in the wrong place: first the bones, then mat3(model)"},
 };
 
 struct skinning_rule {
@@ -122,14 +147,15 @@ glm::vec3 skin_vertex(const vertex& v, const std::vector<bone_pose>& bones, cons
     const way& how = (normal ? normal_ways : point_ways)[rule.way];
     const model_place place = (normal ? normal_model_places : point_model_places)[rule.place].first;
     const glm::vec3 input = normal ? v.normal : v.position;
-    const glm::vec3 rest =
-        place == model_place::before ? glm::vec3(model_matrix * glm::vec4(input, 1.f)) : input;
+    const glm::vec3 rest = place != model_place::before ? input
+                           : normal                     ? glm::mat3(model_matrix) * input
+                                                        : glm::vec3(model_matrix * glm::vec4(input, 1.f));
     const glm::vec2 w =
         weighings[rule.weighing].weights({v.bone_weight[0] / 255.f, v.bone_weight[1] / 255.f});
     const glm::vec3 sum =
         w.x * how.move(bones[v.bone_id[0]], rest) + w.y * how.move(bones[v.bone_id[1]], rest);
     if (normal) {
-        const glm::vec3 n = place == model_place::missing ? sum : glm::mat3(model_matrix) * sum;
+        const glm::vec3 n = place == model_place::after ? glm::mat3(model_matrix) * sum : sum;
         return glm::normalize(n); // compared after normalising, as the shader's last line does
     }
     return place == model_place::after ? glm::vec3(model_matrix * glm::vec4(sum, 1.f)) : sum;
@@ -180,19 +206,21 @@ std::string rule_text(skinning_rule rule, bool normal) {
 
 // One mistake that shows in positions and normals alike gets its one name.
 std::string shared_mistake(const skinning_rule& p, const skinning_rule& n) {
-    if (p.way == 1 && n.way == 0 && p.weighing == n.weighing && p.place == 0 && n.place == 0 &&
-        p.weighing == 0)
+    const bool placed_right = p.place == 0 && n.place == 0,
+               weighed_right = p.weighing == 0 && n.weighing == 0;
+    // The scale ignored shows in the normals only where two bones of different scale meet.
+    if (p.way == 1 && (n.way == 0 || n.way == 1) && placed_right && weighed_right)
         return "the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + "
                "bone_translation";
-    if (p.way == 1 && n.way == 1 && p.weighing == 0 && n.weighing == 0 && p.place == 0 && n.place == 0)
-        return "the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + "
-               "bone_translation";
+    for (const auto& [point, normal] : same_way)
+        if (p.way == point && n.way == normal && placed_right && weighed_right) return point_ways[point].name;
     if (p.way == 0 && n.way == 0 && p.weighing == n.weighing && p.weighing != 0 && p.place == 0 &&
         n.place == 0)
         return weighings[p.weighing].name;
     if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 1 && n.place == 1)
         return point_model_places[1].second;
-    if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 2 && n.place == 0)
+    // Moved before the bones, `model` turns the normals the same way whether or not it comes again.
+    if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 2 && n.place != 1)
         return point_model_places[2].second;
     return {};
 }

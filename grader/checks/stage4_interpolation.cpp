@@ -61,6 +61,11 @@ std::string choice_diagnosis(const pose_blend& want, const pose_blend& got, floa
     const double u = rate * static_cast<double>(time);
     if (u >= 1 && std::abs(got.t - static_cast<float>(u)) <= t_tol)
         return "t is the time itself, not its fraction: t = time - floor(time) lies in [0, 1)";
+    if (got.current == want.current && std::abs(got.t - static_cast<float>(u - got.current)) <= t_tol)
+        return "t is taken from the wrapped pose number: t = time - floor(time), the fraction of the time "
+               "itself, not time - current";
+    if (got.t < -t_tol || got.t > 1.f + t_tol)
+        return "t leaves [0, 1): it must be the fraction of the time, t = time - floor(time)";
     const int rounded = static_cast<int>(std::fmod(std::round(u), static_cast<double>(pose_count)));
     if (got.current == rounded && got.current != want.current)
         return "the time is rounded to the nearest pose: the current pose is floor(time), the one we come "

@@ -33,7 +33,7 @@ struct grader_config {
     // Set times for stage 4 and for images: fractions, exact integers, the wrap from the last pose
     // to the first, and a time many loops later.
     std::vector<float> times{0.f, 0.35f, 1.f, 2.5f, 3.75f, 5.f, 5.6f, 6.f, 13.25f, 1000.4f};
-    std::vector<float> image_times{0.3f, 1.65f, 3.5f, 5.5f};
+    std::vector<float> image_times{0.3f, 1.65f, 3.5f, 5.5f, 8.25f}; // the last one after a wrap-around
     int random_poses = 6;      // stage 1 and 3: random poses besides the six of the model
     std::uint32_t seed = 2021; // for the random poses: the same every run
     int image_width = 192, image_height = 192;

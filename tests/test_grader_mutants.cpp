@@ -216,8 +216,7 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
     const auto before = snapshot(c);
     const graded g = grade(make_submission(c, dir), dir, c.value("config", json()), model);
     if (c.contains("needs") && !protected_by(g.report, c["needs"])) {
-        GTEST_SKIP() << name << " needs " << c["needs"]
-                     << ", not in force here: " << g.report["protections"];
+        GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
     expect_no_side_effects(c, before, g);
@@ -277,7 +276,8 @@ TEST_P(MutantOnTheSecondModel, FailsExactlyItsOwnStageWithTheDiagnosis) {
     expect_fails_its_own_stages(find_any(GetParam()), second_model);
 }
 
-INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(second_model_cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(second_model_cases()),
+                         case_name);
 
 class CorrectVariant : public testing::TestWithParam<std::string> {};
 
@@ -309,6 +309,54 @@ TEST_P(CorrectVariantOnTheSecondModel, GetsFullMarks) {
 
 INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariantOnTheSecondModel, testing::ValuesIn(names("correct")),
                          case_name);
+
+// Submissions written apart from the project (tests/submissions/written_apart/cases.json).
+const fs::path written_apart = source_dir / "tests/submissions/written_apart";
+
+const json& written_apart_cases() {
+    static const json all = json::parse(read_file(written_apart / "cases.json"));
+    return all["cases"];
+}
+
+std::vector<std::string> written_apart_names() {
+    std::vector<std::string> result;
+    for (const json& c : written_apart_cases()) result.push_back(c["name"]);
+    return result;
+}
+
+class WrittenApart : public testing::TestWithParam<std::string> {};
+
+TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
+    json c;
+    for (const json& each : written_apart_cases())
+        if (each["name"] == GetParam()) c = each;
+    const fs::path dir = fresh_dir("written-apart-" + GetParam());
+    const fs::path folder = dir / "submission";
+    fs::create_directories(folder);
+    for (const char* file : {"stages.cpp", "skinning.vert"})
+        fs::copy_file(written_apart / GetParam() / file, folder / file);
+    const graded g = grade(folder, dir);
+    for (const std::string& id : stage_ids) {
+        const json& result = check(g.report, id);
+        if (c.value("stage", "") == id) {
+            EXPECT_EQ(result["verdict"], "fail") << c["written"] << "\n" << g.output;
+            EXPECT_NE(result["diagnosis"].get<std::string>().find(c["diagnosis"].get<std::string>()),
+                      std::string::npos)
+                << c["written"] << "\n"
+                << id << " diagnosis: " << result["diagnosis"];
+        } else {
+            EXPECT_EQ(result["verdict"], "pass") << c["written"] << "\n" << g.output;
+        }
+    }
+    if (!c.contains("stage")) {
+        EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
+    }
+    expect_no_misleading_words(c.contains("diagnosis") ? c : json{{"name", GetParam()}, {"diagnosis", ""}},
+                               g.report);
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, WrittenApart, testing::ValuesIn(written_apart_names()), case_name);
 
 TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path dir = fresh_dir("skeleton");

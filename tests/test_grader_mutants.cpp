@@ -333,8 +333,17 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     const fs::path dir = fresh_dir("written-apart-" + GetParam());
     const fs::path folder = dir / "submission";
     fs::create_directories(folder);
-    for (const char* file : {"stages.cpp", "skinning.vert"})
-        fs::copy_file(written_apart / GetParam() / file, folder / file);
+    for (const char* file : {"stages.cpp", "skinning.vert"}) {
+        std::string text = read_file(written_apart / c.value("based_on", GetParam()) / file);
+        for (const json& edit : c.value("edits", json::array())) {
+            if (edit["file"] != file) continue;
+            const std::string from = edit["from"];
+            const auto at = text.find(from);
+            ASSERT_NE(at, std::string::npos) << GetParam() << ": edit does not apply: " << from;
+            text.replace(at, from.size(), edit["to"].get<std::string>());
+        }
+        std::ofstream(folder / file, std::ios::binary) << text;
+    }
     const graded g = grade(folder, dir);
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);

@@ -85,6 +85,11 @@ std::string ranges(const std::vector<int>& indices) {
     return text;
 }
 
+// " (bone 1..63 is)": what was done, beside what was not; nothing when nothing was.
+std::string also(const std::string& before, const std::vector<int>& indices, const std::string& after) {
+    return indices.empty() ? std::string() : " (" + before + ranges(indices) + after + ")";
+}
+
 // The state of one element (a location, or one part of one bone's value).
 enum class element { right, missing, wrong };
 
@@ -130,10 +135,11 @@ std::string location_diagnosis(const uniform_reply& r, const upload_state& state
             said = std::string("no location for any ") + array_names[a] + "[i]: the name must be exactly \"" +
                    array_names[a] + "[0]\", \"" + array_names[a] + "[1]\", ...";
         else if (!missing.empty())
-            said = std::string(array_names[a]) + "[" + ranges(missing) + "] not looked up (" +
-                   array_names[a] + "[" + ranges(where(state.location[a], element::right)) +
-                   "] are): look up all " + std::to_string(max_bones) +
-                   " elements, the shader's arrays have " + std::to_string(max_bones);
+            said =
+                std::string(array_names[a]) + "[" + ranges(missing) + "] not looked up" +
+                also(std::string(array_names[a]) + "[", where(state.location[a], element::right), "] are") +
+                ": look up all " + std::to_string(max_bones) + " elements, the shader's arrays have " +
+                std::to_string(max_bones);
         if (!wrong.empty())
             said += (said.empty() ? "" : "; ") + std::string("wrong location for ") + array_names[a] + "[" +
                     ranges(wrong) + "]";
@@ -164,8 +170,8 @@ std::string value_diagnosis(const uniform_reply& r, const std::vector<bone_pose>
         return "nothing uploaded: call glUniform4f/3f/1f with the locations found";
     std::string text;
     if (!skipped.empty())
-        text = "bone " + ranges(skipped) + " not uploaded (bone " + ranges(uploaded) +
-               " is): upload every bone of bone_poses, from 0 to bone_poses.size() - 1";
+        text = "bone " + ranges(skipped) + " not uploaded" + also("bone ", uploaded, " is") +
+               ": upload every bone of bone_poses, from 0 to bone_poses.size() - 1";
     for (int a = 0; a < 3; ++a) {
         const std::vector<int> missing = where(state.value[a], element::missing);
         std::vector<int> unexplained;
@@ -281,7 +287,11 @@ check_result check_stage2(const grading_context& context) {
     if (nothing) return failed(result, verdict::not_implemented, "not implemented yet", {});
 
     std::string diagnosis = location_diagnosis(r, state);
-    const std::string values = value_diagnosis(r, sent, state, tol);
+    // Values uploaded through wrong locations land in other elements: the locations say it all.
+    bool locations_wrong = false;
+    for (const auto& a : state.location)
+        locations_wrong |= std::count(a.begin(), a.end(), element::wrong) > 0;
+    const std::string values = locations_wrong ? std::string() : value_diagnosis(r, sent, state, tol);
     if (!values.empty()) diagnosis += (diagnosis.empty() ? "" : "; and ") + values;
 
     std::vector<std::string> details;

@@ -171,25 +171,38 @@ int first_wrong(const frame& want, const frame& got, bool normal, float tol) {
     return -1;
 }
 
+// Whether a shader skinning by `rule` gives every position (or normal) the student's gave.
+bool rule_fits(const model& m, const std::vector<std::vector<bone_pose>>& globals,
+               const std::vector<frame>& got, const glm::mat4& model_matrix, skinning_rule rule, bool normal,
+               float tol) {
+    for (std::size_t f = 0; f < got.size(); ++f)
+        for (std::size_t i = 0; i < got[f].size(); ++i) {
+            const glm::vec3 want = skin_vertex(m.skin.vertices[i], globals[f], model_matrix, rule, normal);
+            if (!(glm::length(want - (normal ? got[f][i].normal : got[f][i].position)) <= tol)) return false;
+        }
+    return true;
+}
+
 // The wrong rule that explains every position (or normal) the student's shader gave, if one does.
+// Normalised normals cannot tell some weighings apart ((w.x, 0) from (1, 0)): `prefer` (the rule
+// found for the positions) is tried first, so that one mistake gets one name.
 std::optional<skinning_rule> rule_taken(const model& m, const std::vector<std::vector<bone_pose>>& globals,
                                         const std::vector<frame>& got, const glm::mat4& model_matrix,
-                                        bool normal, float tol) {
+                                        bool normal, float tol,
+                                        std::optional<skinning_rule> prefer = std::nullopt) {
     const std::size_t ways = (normal ? normal_ways : point_ways).size(),
                       places = (normal ? normal_model_places : point_model_places).size();
+    if (prefer && prefer->place < places)
+        for (std::size_t w = 0; w < ways; ++w) {
+            const skinning_rule rule{w, prefer->weighing, prefer->place};
+            if (!rule.right() && rule_fits(m, globals, got, model_matrix, rule, normal, tol)) return rule;
+        }
     for (std::size_t w = 0; w < ways; ++w)
         for (std::size_t k = 0; k < weighings.size(); ++k)
             for (std::size_t p = 0; p < places; ++p) {
                 const skinning_rule rule{w, k, p};
                 if (rule.right()) continue; // known to be wrong: the caller asks only then
-                bool fits = true;
-                for (std::size_t f = 0; f < got.size() && fits; ++f)
-                    for (std::size_t i = 0; i < got[f].size() && fits; ++i) {
-                        const glm::vec3 want =
-                            skin_vertex(m.skin.vertices[i], globals[f], model_matrix, rule, normal);
-                        fits = glm::length(want - (normal ? got[f][i].normal : got[f][i].position)) <= tol;
-                    }
-                if (fits) return rule;
+                if (rule_fits(m, globals, got, model_matrix, rule, normal, tol)) return rule;
             }
     return std::nullopt;
 }
@@ -286,9 +299,10 @@ check_result check_stage3(const grading_context& context,
     // Which way of skinning explains what the shader gave, for each part that is wrong.
     std::optional<skinning_rule> rule[2];
     for (int part = 0; part < 2; ++part)
-        rule[part] = wrong[part].first < 0 ? skinning_rule{}
-                                           : rule_taken(context.human, reference_globals, got, model_matrix,
-                                                        part == 1, 2 * tol[part]);
+        rule[part] = wrong[part].first < 0
+                         ? skinning_rule{}
+                         : rule_taken(context.human, reference_globals, got, model_matrix, part == 1,
+                                      2 * tol[part], part == 1 ? rule[0] : std::nullopt);
     std::string diagnosis;
     if (rule[0] && rule[1]) diagnosis = shared_mistake(*rule[0], *rule[1]);
     if (diagnosis.empty()) {

@@ -58,18 +58,18 @@ std::string choice_diagnosis(const pose_blend& want, const pose_blend& got, floa
         return "the next pose is wrong: next = (current + 1), wrapping to 0 after the last pose";
     if (got.current == 0 && got.next == 0)
         return "always pose 0: compute the current pose from the time, e.g. floor(time)";
-    const double u = rate * static_cast<double>(time);
-    if (u >= 1 && std::abs(got.t - static_cast<float>(u)) <= t_tol)
+    const double u = rate * static_cast<double>(time); // compared in double: it may be beyond a float
+    if (u >= 1 && std::abs(got.t - u) <= t_tol)
         return "t is the time itself, not its fraction: t = time - floor(time) lies in [0, 1)";
-    if (got.current == want.current && std::abs(got.t - static_cast<float>(u - got.current)) <= t_tol)
+    if (got.current == want.current && std::abs(got.t - (u - got.current)) <= t_tol)
         return "t is taken from the wrapped pose number: t = time - floor(time), the fraction of the time "
                "itself, not time - current";
-    if (got.t < -t_tol || got.t > 1.f + t_tol)
-        return "t leaves [0, 1): it must be the fraction of the time, t = time - floor(time)";
     const int rounded = static_cast<int>(std::fmod(std::round(u), static_cast<double>(pose_count)));
     if (got.current == rounded && got.current != want.current)
         return "the time is rounded to the nearest pose: the current pose is floor(time), the one we come "
                "from";
+    if (got.t < -t_tol || got.t > 1.f + t_tol)
+        return "t leaves [0, 1): it must be the fraction of the time, t = time - floor(time)";
     return "the pose or parameter chosen differs from floor(time) and its fraction";
 }
 
@@ -220,9 +220,11 @@ std::string choice_problem(const grading_context& context, const rate_answers& m
                            const rate_answers& other, std::vector<std::string>& details,
                            std::vector<std::string>& notes) {
     const float tol = context.config.tolerance.parameter;
-    const pose_rate rate = find_pose_rate(main.times, main.blends, main.pose_count, tol);
-    const double k = rate.constant ? rate.rate : 1.0;
     for (const rate_answers* a : {&main, &other}) {
+        // Each count on its own: "all the poses once every 10 s" is a constant rate for any one
+        // model, and another one for each count.
+        const pose_rate own = find_pose_rate(a->times, a->blends, a->pose_count, tol);
+        const double k = own.constant ? own.rate : 1.0;
         if (const int m = hard_coded_count(*a, k, tol))
             return "the pose count is hard-coded: the poses wrap around after " + std::to_string(m) +
                    ", but there are " + std::to_string(a->pose_count) + "; use the argument pose_count";
@@ -231,14 +233,19 @@ std::string choice_problem(const grading_context& context, const rate_answers& m
             std::string problem = choice_diagnosis(want, a->blends[i], a->times[i], k, a->pose_count, tol);
             if (problem.empty()) continue;
             details = {"choose_poses, first wrong at time " + number(a->times[i]) + " (" +
-                           std::to_string(a->pose_count) + " poses, " + describe_rate(k) + ")",
+                           std::to_string(a->pose_count) + " poses; " +
+                           (own.constant
+                                ? describe_rate(k)
+                                : std::string("no constant pose rate fits: compared with floor(time)")) +
+                           ")",
                        expected_got(want, a->blends[i],
                                     [](const pose_blend& b, int digits) { return describe(b, digits); })};
             return problem;
         }
     }
+    const double k = find_pose_rate(main.times, main.blends, main.pose_count, tol).rate;
     notes.push_back("pose rate: " + describe_rate(k) + " (current = floor(" +
-                    (k == 1 ? std::string("time") : number(static_cast<float>(k)) + " * time") +
+                    (k == 1 ? std::string("time") : number(static_cast<float>(k), 6) + " * time") +
                     ") mod the pose count)");
     return {};
 }

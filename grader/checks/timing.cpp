@@ -162,8 +162,9 @@ pose_blend expected_blend(double rate, float time, int pose_count, const pose_bl
 float parameter_tolerance(double rate, float time, float tolerance) {
     // A float product of size x is off by up to half its unit in the last place, x * 2^-24; the
     // fraction taken from it inherits that error.
-    return tolerance + 4.f * static_cast<float>(rate * std::abs(static_cast<double>(time))) *
-                           std::numeric_limits<float>::epsilon();
+    // In double, capped: rate * time may be beyond what a float holds.
+    const double product = std::min(rate * std::abs(static_cast<double>(time)), 1e30);
+    return tolerance + static_cast<float>(4.0 * product * std::numeric_limits<float>::epsilon());
 }
 
 namespace {
@@ -219,16 +220,20 @@ pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose
         rate = unwrapped / time;
     }
     if (!(rate > 0) || !std::isfinite(rate)) return {};
-    rate = snapped(rate);
-    for (std::size_t i : order)
-        if (!(cycle_distance(answers[i], rate, times[i], pose_count) <=
-              parameter_tolerance(rate, times[i], tolerance)))
-            return {};
-    return {true, rate};
+    // A simple fraction first (it is what most rates are); else the rate as measured, for a
+    // student's 0.33333f or 1.6667f.
+    for (const double candidate : {snapped(rate), rate}) {
+        bool fits = true;
+        for (std::size_t i : order)
+            fits = fits && cycle_distance(answers[i], candidate, times[i], pose_count) <=
+                               parameter_tolerance(candidate, times[i], tolerance);
+        if (fits) return {true, candidate};
+    }
+    return {};
 }
 
 std::string describe_rate(double rate) {
-    return number(static_cast<float>(rate)) + (rate == 1 ? " pose" : " poses") + " per time unit";
+    return number(static_cast<float>(rate), 6) + (rate == 1 ? " pose" : " poses") + " per time unit";
 }
 
 easing_answers ask_easing(const grading_context& context) {
@@ -251,7 +256,7 @@ easing_answers ask_easing(const grading_context& context) {
 
 rate_answers ask_rate(const grading_context& context, int pose_count) {
     rate_answers a;
-    a.times = rate_times(context.config, static_cast<int>(context.human.poses.size()));
+    a.times = rate_times(context.config, pose_count);
     a.pose_count = pose_count;
     fw::byte_writer request;
     request.i32(pose_count);

@@ -2,8 +2,9 @@
 // compared by it, with the same files as in the grader's own process; a process that took the
 // service's name gets no frames, and the grading still completes; other users are not served.
 
-#include "images/image_service_client.hpp"
+#include "core/config.hpp"
 #include "images/image_service.hpp"
+#include "images/image_service_client.hpp"
 #include "support/files.hpp"
 #include "support/run_program.hpp"
 
@@ -22,6 +23,11 @@
 #include <unistd.h>
 
 namespace {
+
+// Student, reference and difference for each of the default image times.
+int images_per_grading() {
+    return 3 * static_cast<int>(grader::grader_config{}.image_times.size());
+}
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -87,7 +93,7 @@ TEST(ImageService, ComparesTheImagesOfLaterGradingsAlike) {
         EXPECT_EQ(read_file(entry.path()), read_file(g.dir / "second/images" / name)) << name;
         ++images;
     }
-    EXPECT_EQ(images, 12);
+    EXPECT_EQ(images, images_per_grading());
     EXPECT_EQ(read_file(g.dir / "alone/report.json"), read_file(g.dir / "second/report.json"));
     if (!HasFailure()) fs::remove_all(g.dir);
 }
@@ -114,7 +120,7 @@ TEST(ImageService, AProcessThatTookItsNameGetsNoFrames) {
     int images = 0;
     for (const auto& entry : fs::directory_iterator(g.dir / "report/images"))
         images += entry.path().extension() == ".png";
-    EXPECT_EQ(images, 12);
+    EXPECT_EQ(images, images_per_grading());
     // Whoever connected to the impostor sent it nothing.
     int connections = 0;
     for (int c; (c = accept(impostor, nullptr, nullptr)) >= 0; close(c)) {

@@ -44,7 +44,9 @@ add_test(NAME quat_layout_check_passes COMMAND ${quat_layout_compile} ${SKINNING
 skinning_test(test_loader LIBS skinning_core GTest::gmock)
 skinning_test(test_human_assets LIBS make_human_lib skinning_core)
 skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)
-skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
+# SANITIZED_BUILD: the second model's gradings are left out under the sanitizers (see the test).
+skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json
+  DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_grader_config LIBS grader_core)
 skinning_test(test_grader_timing LIBS grader_core)
 skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")

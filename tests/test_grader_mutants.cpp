@@ -270,9 +270,16 @@ const json& find_any(const std::string& name) {
     throw std::runtime_error("no case " + name);
 }
 
+// The sanitizer build tests the project's code under AddressSanitizer and UBSan: the second model
+// runs the same code as the first, and its hundred gradings would add a quarter of an hour there.
+bool second_model_left_out() {
+    return SANITIZED_BUILD;
+}
+
 class MutantOnTheSecondModel : public testing::TestWithParam<std::string> {};
 
 TEST_P(MutantOnTheSecondModel, FailsExactlyItsOwnStageWithTheDiagnosis) {
+    if (second_model_left_out()) GTEST_SKIP() << "the plain build grades the second model";
     expect_fails_its_own_stages(find_any(GetParam()), second_model);
 }
 
@@ -298,6 +305,7 @@ INSTANTIATE_TEST_SUITE_P(Submissions, CorrectVariant, testing::ValuesIn(names("c
 class CorrectVariantOnTheSecondModel : public testing::TestWithParam<std::string> {};
 
 TEST_P(CorrectVariantOnTheSecondModel, GetsFullMarks) {
+    if (second_model_left_out()) GTEST_SKIP() << "the plain build grades the second model";
     const json& c = find("correct", GetParam());
     const fs::path dir = fresh_dir(GetParam() + "-second-model");
     const graded g = grade(make_submission(c, dir), dir, nullptr, second_model);

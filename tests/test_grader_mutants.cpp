@@ -245,6 +245,17 @@ TEST_P(Mutant, FailsExactlyItsOwnStageWithTheDiagnosis) {
     expect_fails_its_own_stages(find("mutants", GetParam()), "");
 }
 
+// The sanitizer build tests the project's code under AddressSanitizer and UBSan, where a grading
+// takes 13 s instead of 1: there the mistakes are graded on the first model only (the second runs
+// the same code), and of the correct solutions only the reference (a pass runs one path; the
+// plain build grades them all, and test_grader_timing checks their rates and easings there too).
+bool second_model_left_out() {
+    return SANITIZED_BUILD;
+}
+bool correct_ones_left_out(const std::string& name) {
+    return SANITIZED_BUILD && name != "reference_as_is";
+}
+
 // Named by the case, so that ctest and a failure say which submission it was.
 std::string case_name(const testing::TestParamInfo<std::string>& info) {
     return info.param;
@@ -270,12 +281,6 @@ const json& find_any(const std::string& name) {
     throw std::runtime_error("no case " + name);
 }
 
-// The sanitizer build tests the project's code under AddressSanitizer and UBSan: the second model
-// runs the same code as the first, and its hundred gradings would add a quarter of an hour there.
-bool second_model_left_out() {
-    return SANITIZED_BUILD;
-}
-
 class MutantOnTheSecondModel : public testing::TestWithParam<std::string> {};
 
 TEST_P(MutantOnTheSecondModel, FailsExactlyItsOwnStageWithTheDiagnosis) {
@@ -289,6 +294,7 @@ INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(
 class CorrectVariant : public testing::TestWithParam<std::string> {};
 
 TEST_P(CorrectVariant, GetsFullMarks) {
+    if (correct_ones_left_out(GetParam())) GTEST_SKIP() << "the plain build grades every correct variant";
     const json& c = find("correct", GetParam());
     const fs::path dir = fresh_dir(GetParam());
     const auto before = snapshot(c);
@@ -338,6 +344,8 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     json c;
     for (const json& each : written_apart_cases())
         if (each["name"] == GetParam()) c = each;
+    if (!c.contains("stage") && correct_ones_left_out(GetParam()))
+        GTEST_SKIP() << "the plain build grades every correct submission";
     const fs::path dir = fresh_dir("written-apart-" + GetParam());
     const fs::path folder = dir / "submission";
     fs::create_directories(folder);
@@ -430,7 +438,7 @@ TEST(Grading, TheSameSubmissionGivesIdenticalReports) {
     const fs::path dir = fresh_dir("identical");
     const fs::path reference =
         copy_submission("reference/stages.cpp", "reference/skinning.vert", dir / "reference");
-    expect_identical_reports(reference, dir / "graded-reference", 10);
+    expect_identical_reports(reference, dir / "graded-reference", SANITIZED_BUILD ? 3 : 10);
     // A failing submission's diagnoses and details too.
     expect_identical_reports(make_submission(find("mutants", "parent_on_wrong_side"), dir),
                              dir / "graded-mutant", 2);

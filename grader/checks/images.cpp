@@ -68,12 +68,7 @@ student_choices choices(const grading_context& context) {
         analyse_easing(easing.parameters, easing.values, context.config.tolerance.easing);
     if (!a.valid()) return c;
     // The same easing as the reference's needs no special frames (and keeps its cached ones).
-    const task_reply own = context.reference.run(task::ease, [&] {
-        fw::byte_writer request;
-        request.u32(static_cast<std::uint32_t>(easing.parameters.size()));
-        for (float t : easing.parameters) request.f32(t);
-        return request.data();
-    }());
+    const task_reply own = context.reference.run(task::ease, easing_request(easing.parameters));
     if (!own.ok) throw grader_error("the reference failed stage 5: " + own.problem);
     wire_reader in(own.payload);
     for (float value : easing.values)

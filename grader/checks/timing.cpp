@@ -236,13 +236,17 @@ std::string describe_rate(double rate) {
     return number(static_cast<float>(rate), 6) + (rate == 1 ? " pose" : " poses") + " per time unit";
 }
 
+std::string easing_request(const std::vector<float>& parameters) {
+    fw::byte_writer request;
+    request.u32(static_cast<std::uint32_t>(parameters.size()));
+    for (float t : parameters) request.f32(t);
+    return request.data();
+}
+
 easing_answers ask_easing(const grading_context& context) {
     easing_answers a;
     a.parameters = easing_parameters(context.config);
-    fw::byte_writer request;
-    request.u32(static_cast<std::uint32_t>(a.parameters.size()));
-    for (float t : a.parameters) request.f32(t);
-    a.reply = context.student.run(task::ease, request.data());
+    a.reply = context.student.run(task::ease, easing_request(a.parameters));
     if (!a.reply.ok) return a;
     try {
         wire_reader in(a.reply.payload);

@@ -81,6 +81,8 @@ struct easing_answers {
     std::string malformed; // non-empty when the reply could not be read
 };
 easing_answers ask_easing(const grading_context& context);
+// The request of the ease task for `parameters`: the same bytes for the student and the reference.
+std::string easing_request(const std::vector<float>& parameters);
 
 struct rate_answers {
     task_reply reply;

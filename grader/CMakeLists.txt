@@ -5,12 +5,29 @@
 #   grade           the grader: builds the submission, runs the runner on it and on the
 #                   reference, compares, diagnoses and reports
 
-# The stage functions the runner is linked against; any libstages.so can stand in at run time.
-add_library(reference_stages_shared SHARED ${PROJECT_SOURCE_DIR}/reference/stages.cpp)
-set_target_properties(reference_stages_shared PROPERTIES OUTPUT_NAME stages
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reference)
-target_include_directories(reference_stages_shared PRIVATE ${PROJECT_SOURCE_DIR}/framework)
-target_link_libraries(reference_stages_shared PRIVATE glm::glm)
+# In the student kit there is no reference/: the grader then runs in public mode, against the
+# reference's answers recorded when the kit was made (golden/golden_file.hpp).
+if(NOT DEFINED SKINNING_HAS_REFERENCE)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/reference/stages.cpp)
+    set(SKINNING_HAS_REFERENCE ON)
+  else()
+    set(SKINNING_HAS_REFERENCE OFF)
+  endif()
+endif()
+
+# Every libstages.so the runner loads; `no_stages` is also what it is linked against: any
+# libstages.so can stand in at run time.
+function(grader_stages_library target source folder)
+  add_library(${target} SHARED ${source})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME stages
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${folder})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/framework)
+  target_link_libraries(${target} PRIVATE glm::glm)
+endfunction()
+grader_stages_library(no_stages_shared runner/no_stages.cpp no_stages)
+if(SKINNING_HAS_REFERENCE)
+  grader_stages_library(reference_stages_shared ${PROJECT_SOURCE_DIR}/reference/stages.cpp reference)
+endif()
 
 add_executable(student_runner
   runner/runner_main.cpp
@@ -21,7 +38,7 @@ add_executable(student_runner
 target_include_directories(student_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Exported: a student's libstages.so calls into the framework (the bone_pose maths, the GL function
 # pointers) and finds those symbols in the runner, which uses both itself.
-target_link_libraries(student_runner PRIVATE reference_stages_shared skinning_gl)
+target_link_libraries(student_runner PRIVATE no_stages_shared skinning_gl)
 set_target_properties(student_runner PROPERTIES ENABLE_EXPORTS ON SKIP_BUILD_RPATH ON)
 
 # How the grader compiles a submission's stages.cpp: this build's compiler, at -O1 without debug
@@ -41,7 +58,14 @@ foreach(dir ${framework_includes} ${glm_includes})
 endforeach()
 string(APPEND recipe_lines "\nsanitized=$<BOOL:${SKINNING_SANITIZE}>")
 string(APPEND recipe_lines "\nrunner=$<TARGET_FILE:student_runner>")
-string(APPEND recipe_lines "\nreference_library_dir=$<TARGET_FILE_DIR:reference_stages_shared>")
+if(SKINNING_HAS_REFERENCE)
+  string(APPEND recipe_lines "\nreference_library_dir=$<TARGET_FILE_DIR:reference_stages_shared>")
+  # Made by `grade --write-golden` (the test fixture golden_data; scripts/make-kit.sh for the kit).
+  string(APPEND recipe_lines "\ngolden=${CMAKE_BINARY_DIR}/golden/public.golden")
+else()
+  string(APPEND recipe_lines "\ngolden=${PROJECT_SOURCE_DIR}/grader/golden/public.golden")
+endif()
+string(APPEND recipe_lines "\nno_stages_library_dir=$<TARGET_FILE_DIR:no_stages_shared>")
 string(APPEND recipe_lines "\nsource_dir=${PROJECT_SOURCE_DIR}\n")
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/grader_recipe.txt CONTENT "${recipe_lines}")
 
@@ -52,6 +76,7 @@ add_library(grader_core STATIC
   core/config.cpp
   core/fingerprint.cpp
   core/grade.cpp
+  core/hidden_checks.cpp
   core/shader_cache.cpp
   core/task_runner.cpp
   checks/compare.cpp
@@ -59,6 +84,8 @@ add_library(grader_core STATIC
   checks/context.cpp
   images/image_plugin.cpp
   images/image_service_client.cpp
+  golden/golden_file.cpp
+  golden/golden_source.cpp
   checks/images.cpp
   checks/stage1_static_pose.cpp
   checks/stage2_bone_uniforms.cpp
@@ -98,4 +125,7 @@ target_link_libraries(grade PRIVATE grader_core)
 target_compile_definitions(grade PRIVATE GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt"
   GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 # The grader runs these: build them with it.
-add_dependencies(grade student_runner reference_stages_shared grader_images grader_image_service)
+add_dependencies(grade student_runner no_stages_shared grader_images grader_image_service)
+if(SKINNING_HAS_REFERENCE)
+  add_dependencies(grade reference_stages_shared)
+endif()

@@ -4,7 +4,9 @@
 #include "images/image_plugin.hpp"
 #include "core/class_grading.hpp"
 #include "core/grade.hpp"
+#include "core/hidden_checks.hpp"
 #include "core/memory_reuse.hpp"
+#include "golden/golden_source.hpp"
 #include "report/console.hpp"
 #include "report/report_files.hpp"
 
@@ -31,9 +33,19 @@ OUT/<folder>/, and OUT/class.csv and OUT/class.md sum up the class.
   --model DIR     grade on the model in DIR instead of the project's assets/human (for the
                   reference and the student alike; the reports say which model it was)
   --config FILE   settings over the defaults (grader/config/default.json lists them)
+  --public        grade against the reference's recorded answers (the golden data), as the
+                  student kit does, even where the reference is at hand
+  --golden FILE   the same, with the golden data in FILE
+  --no-hidden     leave out the hidden checks (grader/config/hidden.json), which run wherever
+                  the reference is at hand and public mode is not asked for
+  --write-golden FILE
+                  grade the reference itself and record its answers in FILE: the golden data
+                  of the student kit (scripts/make-kit.sh)
   --out DIR       where the reports and images go (default: grade-report)
   --no-colour     plain console output even on a terminal
   --help          this text
+
+In the student kit (no reference/) the grader is always in public mode.
 
 Exit code: 0 all checks passed, 1 some check did not pass, 2 wrong usage, 3 the grader could not run.
 )";
@@ -41,7 +53,8 @@ Exit code: 0 all checks passed, 1 some check did not pass, 2 wrong usage, 3 the 
 const char* see_help = " (grade --help lists the options)";
 
 struct arguments {
-    fs::path folder, class_dir, config, model, out = "grade-report";
+    fs::path folder, class_dir, config, model, out = "grade-report", golden, write_golden;
+    bool public_mode = false, no_hidden = false;
     bool colour = isatty(STDOUT_FILENO) != 0;
     bool help = false;
 };
@@ -68,6 +81,14 @@ arguments parse(int argc, char** argv) {
             a.out = value();
         else if (arg == "--model")
             a.model = value();
+        else if (arg == "--no-hidden")
+            a.no_hidden = true;
+        else if (arg == "--public")
+            a.public_mode = true;
+        else if (arg == "--golden")
+            a.golden = value();
+        else if (arg == "--write-golden")
+            a.write_golden = value();
         else if (arg == "--no-colour" || arg == "--no-color")
             a.colour = false;
         else if (!arg.empty() && arg[0] == '-')
@@ -80,6 +101,8 @@ arguments parse(int argc, char** argv) {
     }
     if (!a.folder.empty() && !a.class_dir.empty())
         throw std::invalid_argument("give a FOLDER or --class DIR, not both");
+    if (!a.write_golden.empty() && (!a.folder.empty() || !a.class_dir.empty() || a.public_mode || !a.golden.empty()))
+        throw std::invalid_argument("--write-golden grades the reference itself: no FOLDER, --class, --public or --golden");
     return a;
 }
 
@@ -120,6 +143,28 @@ void stop_on_signals() {
     }
 }
 
+// Grades the reference's own two files with every answer of the reference recorded, and writes
+// them as golden data. The reference must pass its own grading: anything else is a broken build.
+int record_golden(grader::grade_request request, const fs::path& file) {
+    request.work = grader::find_submission(request.recipe.source_dir / "reference", request.cache_dir);
+    // The images go to a scratch folder: only the answers are wanted.
+    request.out_dir = request.cache_dir / ("golden-" + std::to_string(::getpid()));
+    grader::golden_data recorded;
+    request.record = &recorded;
+    const grader::grade_report report = grader::grade(request);
+    std::error_code ignored;
+    fs::remove_all(request.out_dir, ignored);
+    for (const auto& check : report.checks)
+        if (check.outcome != grader::verdict::pass)
+            throw grader::grader_error("--write-golden: the reference fails its own " + check.title + ": " +
+                                       check.diagnosis);
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+    grader::write_golden(file, recorded);
+    std::cout << "Golden data: " << file.string() << " (" << recorded.answers.size() << " answers of the reference, "
+              << fs::file_size(file) << " bytes)\n";
+    return all_passed;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -141,7 +186,20 @@ int main(int argc, char** argv) {
         grader::grade_request request;
         request.recipe = grader::load_recipe(GRADER_RECIPE);
         const fs::path source = request.recipe.source_dir;
-        if (!args.config.empty()) request.config = grader::load_config(args.config);
+        const bool has_reference = !request.recipe.reference_library_dir.empty();
+        const bool public_mode = args.public_mode || !args.golden.empty() || !has_reference;
+        // The hidden checks' settings first, so that --config may change them too.
+        const fs::path hidden = source / "grader/config/hidden.json";
+        grader::grader_config base;
+        if (!public_mode && args.write_golden.empty() && !args.no_hidden && fs::exists(hidden))
+            base = grader::load_config(hidden);
+        request.config = args.config.empty() ? base : grader::load_config(args.config, base);
+        if (args.no_hidden || !args.write_golden.empty()) request.config.hidden.enabled = false;
+        if (public_mode && request.config.hidden.enabled)
+            throw grader::grader_error(args.config.string() +
+                                       ": hidden: the hidden checks need the reference, which public mode has not");
+        for (const fs::path& m : request.config.hidden.enabled ? request.config.hidden.models : std::vector<fs::path>{})
+            grader::load_hidden_model(grader::hidden_model_dir(m, source), m);
         if (args.model.empty()) {
             request.model_dir = source / "assets/human";
             request.model = grader::check_model(request.model_dir, "assets/human");
@@ -155,6 +213,18 @@ int main(int argc, char** argv) {
         }
         request.out_dir = args.out;
         request.cache_dir = GRADER_CACHE_DIR;
+        if (!args.write_golden.empty()) {
+            if (!has_reference)
+                throw grader::grader_error("--write-golden: this build has no reference (a student kit?)");
+            return record_golden(request, args.write_golden);
+        }
+        if (public_mode) {
+            const fs::path file = args.golden.empty() ? request.recipe.golden : args.golden;
+            request.golden = std::make_shared<grader::golden_data>(grader::read_golden(file));
+            grader::check_golden_fits(*request.golden, file.string(), request.config, request.model,
+                                      request.model_dir);
+            request.golden_file = file.string();
+        }
         std::vector<fs::path> class_folders;
         if (!args.class_dir.empty())
             class_folders = grader::class_folders(args.class_dir);

@@ -5,17 +5,23 @@ include(GoogleTest)
 # One test program per file; LIBS are what it links besides GoogleTest, DEFINITIONS extra
 # preprocessor definitions (such as the path of a program the test runs). SERIAL: its tests run
 # with no other test beside them (they stop or take over something every grading uses).
+# FIXTURES: ctest fixtures its tests need (golden: the golden data of public mode, below).
 function(skinning_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "LIBS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "LIBS;DEFINITIONS;FIXTURES" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" ${ARG_DEFINITIONS})
-  if(ARG_SERIAL)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set(properties RUN_SERIAL ${ARG_SERIAL})
+  if(ARG_FIXTURES)
+    list(APPEND properties FIXTURES_REQUIRED "${ARG_FIXTURES}")
   endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
+
+# The golden data of public mode (grade --write-golden), where the recipe's grader finds it: the
+# tests that grade as the student kit does (grade --public) need it.
+add_test(NAME golden_data COMMAND grade --write-golden ${CMAKE_BINARY_DIR}/golden/public.golden)
+set_tests_properties(golden_data PROPERTIES FIXTURES_SETUP golden)
 
 skinning_test(test_bone_pose LIBS skinning_core)
 skinning_test(test_reference_stages LIBS reference_stages skinning_gl)
@@ -23,12 +29,20 @@ skinning_test(test_reference_skinning LIBS reference_stages skinning_gl)
 set(program_paths REFERENCE_PROGRAM="$<TARGET_FILE:skinning_reference>" STUDENT_PROGRAM="$<TARGET_FILE:skinning_student>")
 skinning_test(test_headless_render LIBS skinning_gl DEFINITIONS ${program_paths})
 skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
-# The student handout: every command of student/README.md (and README.ru.md) in a fresh copy of the
-# project, the first build included (minutes: alone, on two cores). The plain build only.
+# The student kit (scripts/make-kit.sh) exported from this build, checked for the solution, unpacked
+# and built from scratch; then every command of its README and of the handout, student/README.md
+# (and README.ru.md), and a grading of the skeleton and of the reference's files (minutes: alone, on
+# two cores). The plain build only.
 if(NOT SKINNING_SANITIZE)
-  add_test(NAME handout_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handout_commands.sh
-    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/handout_test)
-  set_tests_properties(handout_commands PROPERTIES TIMEOUT 3600 RUN_SERIAL ON LABELS handout
+  add_test(NAME student_kit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kit/test_kit.sh
+    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(student_kit PROPERTIES TIMEOUT 3600 RUN_SERIAL ON LABELS "handout;kit"
+    ENVIRONMENT CMAKE_BUILD_PARALLEL_LEVEL=2)
+  # The preset window-only from scratch: configures without the headless libraries, builds the
+  # window program alone, and that program runs and refuses what it cannot do (about a minute).
+  add_test(NAME window_only_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_only_build.sh
+    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/window_only_test)
+  set_tests_properties(window_only_build PROPERTIES TIMEOUT 900 RUN_SERIAL ON LABELS kit
     ENVIRONMENT CMAKE_BUILD_PARALLEL_LEVEL=2)
 endif()
 # The check in framework/math/bone_pose.hpp that glm::quat stores (w, x, y, z): the project's compiler
@@ -45,7 +59,7 @@ skinning_test(test_loader LIBS skinning_core GTest::gmock)
 skinning_test(test_human_assets LIBS make_human_lib skinning_core)
 skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)
 # SANITIZED_BUILD: the second model's gradings are left out under the sanitizers (see the test).
-skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json
+skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json FIXTURES golden
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_grader_config LIBS grader_core)
 skinning_test(test_grader_timing LIBS grader_core)
@@ -57,3 +71,11 @@ skinning_test(test_grader_cli LIBS nlohmann_json::nlohmann_json DEFINITIONS GRAD
 # Serial: they kill, stop and impersonate the image service that the other tests' gradings use.
 skinning_test(test_image_service SERIAL LIBS grader_core
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" IMAGE_SERVICE_PROGRAM="$<TARGET_FILE:grader_image_service>")
+
+# A submission that writes the public checks' answers into its code (tests/tools/make_hardcoded.cpp),
+# made from the golden data by the test HardCoded: the hidden checks must catch it.
+add_executable(make_hardcoded tools/make_hardcoded.cpp)
+target_link_libraries(make_hardcoded PRIVATE grader_core reference_stages)
+target_compile_definitions(test_grader_mutants PRIVATE MAKE_HARDCODED_PROGRAM="$<TARGET_FILE:make_hardcoded>"
+  GOLDEN_FILE="${CMAKE_BINARY_DIR}/golden/public.golden")
+add_dependencies(test_grader_mutants make_hardcoded)

@@ -122,19 +122,34 @@ struct graded {
 
 // `model`: the model folder relative to the project, or empty for the grader's default.
 graded grade(const fs::path& folder, const fs::path& dir, const json& config = nullptr,
-             const std::string& model = "") {
-    std::string options;
+             const std::string& model = "", const std::string& extra_options = "") {
+    // The hidden checks (grader/config/hidden.json) have tests of their own (HardCoded, below):
+    // here they would only triple the time of every grading.
+    std::string options = " --no-hidden" + (extra_options.empty() ? "" : " " + extra_options);
     if (!model.empty()) options = " --model " + quoted((source_dir / model).string());
     if (!config.is_null()) {
         std::ofstream(dir / "config.json") << config.dump();
         options += " --config " + quoted((dir / "config.json").string());
     }
-    const auto r =
-        test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
-                                  " --no-colour --out " + quoted((dir / "report").string()) + options);
+    const fs::path out = dir / (extra_options.empty() ? "report" : "report-public");
+    const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                             " --no-colour --out " + quoted(out.string()) + options);
     json report;
-    if (fs::exists(dir / "report/report.json")) report = json::parse(read_file(dir / "report/report.json"));
+    if (fs::exists(out / "report.json")) report = json::parse(read_file(out / "report.json"));
     return {r.exit_code, r.output, report};
+}
+
+// The student kit's grader has no reference: it grades against the reference's answers recorded
+// in the golden data (grade --public), and must give the same report, all but its `mode`.
+void expect_the_same_in_public_mode(const fs::path& folder, const fs::path& dir, const json& config,
+                                    const graded& with_reference) {
+    const graded g = grade(folder, dir, config, "", "--public");
+    EXPECT_EQ(g.exit_code, with_reference.exit_code) << g.output;
+    EXPECT_EQ(with_reference.report.value("mode", ""), "reference");
+    EXPECT_EQ(g.report.value("mode", ""), "public") << g.output;
+    json a = with_reference.report, b = g.report;
+    a.erase("mode"), b.erase("mode");
+    EXPECT_EQ(a.dump(1), b.dump(1)) << "public mode graded otherwise than the reference";
 }
 
 const json& check(const json& report, const std::string& id) {
@@ -207,6 +222,12 @@ void expect_no_misleading_words(const json& c, const json& report) {
     }
 }
 
+// Under the sanitizers a grading takes 13 s: public mode is compared there on the correct
+// solutions graded (the reference) and the skeleton only; the plain build compares every case.
+bool public_mode_left_out() {
+    return SANITIZED_BUILD;
+}
+
 class Mutant : public testing::TestWithParam<std::string> {};
 
 // Grades the case on `model` and expects it to fail exactly its own stages with its diagnosis.
@@ -214,11 +235,13 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
     const std::string name = c["name"];
     const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model"));
     const auto before = snapshot(c);
-    const graded g = grade(make_submission(c, dir), dir, c.value("config", json()), model);
+    const fs::path folder = make_submission(c, dir);
+    const graded g = grade(folder, dir, c.value("config", json()), model);
     if (c.contains("needs") && !protected_by(g.report, c["needs"])) {
         GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
+    if (model.empty() && !public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, c.value("config", json()), g);
     expect_no_side_effects(c, before, g);
     expect_no_misleading_words(c, g.report);
     const std::vector<std::string> failing = c.contains("stages")
@@ -298,8 +321,10 @@ TEST_P(CorrectVariant, GetsFullMarks) {
     const json& c = find("correct", GetParam());
     const fs::path dir = fresh_dir(GetParam());
     const auto before = snapshot(c);
-    const graded g = grade(make_submission(c, dir), dir);
+    const fs::path folder = make_submission(c, dir);
+    const graded g = grade(folder, dir);
     EXPECT_EQ(g.exit_code, 0) << g.output;
+    expect_the_same_in_public_mode(folder, dir, nullptr, g);
     expect_no_side_effects(c, before, g);
     EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
     for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
@@ -389,6 +414,7 @@ TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
         copy_submission("student/stages.cpp", "shaders/skinning.vert", dir / "submission");
     const graded g = grade(folder, dir);
     EXPECT_EQ(g.exit_code, 1) << g.output;
+    expect_the_same_in_public_mode(folder, dir, nullptr, g);
     EXPECT_EQ(g.report["points"], 0) << g.output;
     for (const json& result : g.report["checks"]) {
         EXPECT_EQ(result["verdict"], "not implemented") << result.dump(2);
@@ -477,6 +503,49 @@ TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
     const json report = json::parse(read_file(dir / "report/report.json"));
     EXPECT_EQ(report["protections"].back(),
               "no bubblewrap (bubblewrap cannot start here: bwrap: No permissions to create new namespace)");
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+// A submission that writes the public checks' answers into its code (tests/tools/make_hardcoded.cpp,
+// made from the golden data) gets full marks in public mode, as the kit grades it; the instructor's
+// hidden checks fail it, saying that its results hold only for the public inputs. Its shader is the
+// reference's (a shader cannot look up 23,006 vertices), so stage 3's hidden check passes.
+TEST(HardCoded, PassesThePublicChecksAndFailsTheHiddenOnes) {
+    const fs::path dir = fresh_dir("hard-coded");
+    const fs::path folder = dir / "submission";
+    const auto made = test_support::run_program(quoted(MAKE_HARDCODED_PROGRAM) + " " +
+                                                quoted(GOLDEN_FILE) + " " +
+                                                quoted((source_dir / "assets/human").string()) + " " +
+                                                quoted(folder.string()));
+    ASSERT_EQ(made.exit_code, 0) << made.output;
+    fs::copy_file(source_dir / "reference/skinning.vert", folder / "skinning.vert");
+
+    const graded in_public = grade(folder, dir, nullptr, "", "--public");
+    EXPECT_EQ(in_public.exit_code, 0) << in_public.output;
+    EXPECT_EQ(in_public.report["points"], 100) << in_public.output;
+    EXPECT_TRUE(in_public.report["hidden"].is_null());
+
+    const fs::path out = dir / "report-hidden";
+    const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                             " --no-colour --out " + quoted(out.string()));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    const json report = json::parse(read_file(out / "report.json"));
+    EXPECT_EQ(report["hidden"]["seed"], 7207) << r.output;
+    for (const json& c : report["checks"]) {
+        const std::string id = c["id"];
+        const bool hidden = id.size() > 7 && id.substr(id.size() - 7) == ".hidden";
+        EXPECT_EQ(c["visibility"], hidden ? "hidden" : "public") << id;
+        if (!hidden || id == "stage3.hidden") {
+            EXPECT_EQ(c["verdict"], "pass") << c.dump(2);
+            continue;
+        }
+        EXPECT_EQ(c["verdict"], "fail") << c.dump(2);
+        EXPECT_EQ(c["points"], 0) << c.dump(2);
+        EXPECT_NE(c["diagnosis"].get<std::string>().find("the results hold only for the public inputs"),
+                  std::string::npos)
+            << c.dump(2);
+    }
+    EXPECT_EQ(report["checks"].size(), 12u) << r.output;
     if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -12,6 +12,8 @@ std::vector<std::vector<bone_pose>> reference_compositions(const grading_context
 check_result check_stage1(const grading_context& context,
                           const std::vector<std::vector<bone_pose>>& reference_globals);
 check_result check_stage2(const grading_context& context);
+// What stage 2 uploads: 64 distinct transforms (other ones for the hidden checks).
+std::vector<bone_pose> stage2_transforms(const grader_config& config);
 check_result check_stage3(const grading_context& context,
                           const std::vector<std::vector<bone_pose>>& reference_globals);
 check_result check_stage4(const grading_context& context);

@@ -29,6 +29,13 @@ bone_pose random_bone_pose(lcg& random) {
 
 } // namespace
 
+std::vector<bone_pose> random_transforms(std::uint32_t seed, int count) {
+    lcg random{seed ^ 0x9e3779b9u}; // not the random poses' sequence
+    std::vector<bone_pose> transforms(static_cast<std::size_t>(count));
+    for (bone_pose& b : transforms) b = random_bone_pose(random);
+    return transforms;
+}
+
 std::vector<pose> test_poses(const grading_context& context) {
     std::vector<pose> poses = context.human.poses;
     lcg random{context.config.seed};

@@ -1,7 +1,7 @@
 #pragma once
 // What every stage check gets: the config, the model, and the three ways to run code —
-// the student's stages, the reference's, and the reference's stages with the student's shader
-// (stage 3 alone, so that a C++ mistake never costs the shader's points).
+// the student's stages, the reference's (or its recorded answers, in the student kit), and the
+// student's shader alone (stage 3, so that a C++ mistake never costs the shader's points).
 
 #include "core/config.hpp"
 #include "core/report.hpp"
@@ -18,13 +18,16 @@ struct grading_context {
     const grader_config& config;
     const model& human;
     const task_runner& student;
-    const task_runner& reference;
-    const task_runner& student_shader; // reference stages, student's skinning.vert
+    const task_source& reference;      // a child running the reference, or its recorded answers
+    const task_runner& student_shader; // the student's skinning.vert alone (no stage functions)
     std::filesystem::path out_dir;     // where the images go
 };
 
 // The inputs stages 1 and 3 share: the model's six poses, then seeded random ones.
 std::vector<pose> test_poses(const grading_context& context);
+
+// `count` random bone transforms drawn from `seed`: the same on every run and machine.
+std::vector<bone_pose> random_transforms(std::uint32_t seed, int count);
 
 // The start of a result for a stage, with its points from the config.
 check_result start_check(const grading_context& context, const char* id, const char* title);

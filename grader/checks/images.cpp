@@ -3,7 +3,8 @@
 // pixel matches when it lies within the range of the reference's pixels in a small neighbourhood
 // (as the Khronos conformance tests allow), give or take a tolerance per channel.
 // Where the student took another valid pose rate or easing than the reference's (the slides leave
-// both open), the reference is drawn with the student's: a choice the slides allow costs nothing.
+// both open), the student's frames are drawn at the reference's moments: a choice the slides allow
+// costs nothing, and the reference's frames are the same for every student.
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
@@ -42,11 +43,11 @@ std::vector<drawn_frame> read_frames(const std::string& payload, std::size_t cou
     return frames;
 }
 
-// The student's choices, where they are valid ones: the rate (1 when it is not one) and whether
-// the reference should take the student's eased parameter.
+// The student's choices, where they are other valid ones than the reference's: then the student's
+// frames are drawn at the reference's moments, so that a choice the slides allow costs nothing.
 struct student_choices {
-    double rate = 1;
-    bool own_easing = false;
+    bool other_rate = false;  // a constant pose rate, not the reference's 1 pose per time unit
+    bool own_easing = false;  // a valid easing, not the reference's
     std::vector<std::string> notes;
 };
 
@@ -58,8 +59,9 @@ student_choices choices(const grading_context& context) {
     if (rate.reply.ok && rate.malformed.empty()) {
         const pose_rate r = find_pose_rate(rate.times, rate.blends, pose_count, tol);
         if (r.constant && r.rate != 1) {
-            c.rate = r.rate;
-            c.notes.push_back("the reference was drawn at the student's pose rate, " + describe_rate(r.rate));
+            c.other_rate = true;
+            c.notes.push_back("the student's pose rate, " + describe_rate(r.rate) +
+                              ", is another valid one: its frames were drawn at the reference's poses and t");
         }
     }
     const easing_answers easing = ask_easing(context);
@@ -67,30 +69,30 @@ student_choices choices(const grading_context& context) {
     const easing_analysis a =
         analyse_easing(easing.parameters, easing.values, context.config.tolerance.easing);
     if (!a.valid()) return c;
-    // The same easing as the reference's needs no special frames (and keeps its cached ones).
     const task_reply own = context.reference.run(task::ease, easing_request(easing.parameters));
     if (!own.ok) throw grader_error("the reference failed stage 5: " + own.problem);
     wire_reader in(own.payload);
     for (float value : easing.values)
         if (std::abs(in.f32() - value) > context.config.tolerance.easing) {
             c.own_easing = true;
-            c.notes.push_back("the reference was drawn with the student's easing" +
-                              (a.known.empty() ? std::string() : " (" + a.known + ")"));
+            c.notes.push_back("the student's easing" + (a.known.empty() ? std::string() : " (" + a.known + ")") +
+                              " is another valid one: its frames were drawn with the reference's eased t");
             break;
         }
     return c;
 }
 
-void put_frame(fw::byte_writer& request, float time, double rate, int pose_count,
-               const drawn_frame* student) {
-    if (rate == 1 && !student) {
+// At a set time as the student's program draws it; or, where the student chose another valid rate
+// or easing, at the reference's poses and t (eased by the student's own easing unless that is the
+// valid other one).
+void put_frame(fw::byte_writer& request, float time, const student_choices& chosen, const drawn_frame& reference) {
+    if (!chosen.other_rate && !chosen.own_easing) {
         request.u32(static_cast<std::uint32_t>(frame_kind::at_time)), request.f32(time);
         return;
     }
-    const pose_blend b = blend_at(rate, time, pose_count);
-    request.u32(static_cast<std::uint32_t>(student ? frame_kind::at_eased_blend : frame_kind::at_blend));
-    request.i32(b.current), request.i32(b.next), request.f32(b.t);
-    if (student) request.f32(student->eased);
+    request.u32(static_cast<std::uint32_t>(chosen.own_easing ? frame_kind::at_eased_blend : frame_kind::at_blend));
+    request.i32(reference.blend.current), request.i32(reference.blend.next), request.f32(reference.blend.t);
+    if (chosen.own_easing) request.f32(reference.eased);
 }
 
 } // namespace
@@ -98,14 +100,25 @@ void put_frame(fw::byte_writer& request, float time, double rate, int pose_count
 check_result check_images(const grading_context& context) {
     check_result result = start_check(context, "images", "Images: the whole animation");
     const int w = context.config.image_width, h = context.config.image_height;
-    const int pose_count = static_cast<int>(context.human.poses.size());
     const std::vector<float>& times = context.config.image_times;
     const std::size_t frame_bytes = static_cast<std::size_t>(w) * h * 4;
 
+    // The reference's frames, at the set times as its own program draws them: the same request
+    // for every student, so that the student kit's golden data holds them.
+    fw::byte_writer reference_request;
+    reference_request.i32(w), reference_request.i32(h);
+    reference_request.u32(static_cast<std::uint32_t>(times.size()));
+    for (float t : times) reference_request.u32(static_cast<std::uint32_t>(frame_kind::at_time)), reference_request.f32(t);
+    const task_reply want = context.reference.run(task::frames, reference_request.data());
+    if (!want.ok) throw grader_error("the reference failed to render: " + want.problem);
+    const std::vector<drawn_frame> reference_frames = read_frames(want.payload, times.size(), frame_bytes);
+
+    const student_choices chosen = choices(context);
+    result.notes = chosen.notes;
     fw::byte_writer student_request;
     student_request.i32(w), student_request.i32(h);
     student_request.u32(static_cast<std::uint32_t>(times.size()));
-    for (float t : times) put_frame(student_request, t, 1, pose_count, nullptr);
+    for (std::size_t k = 0; k < times.size(); ++k) put_frame(student_request, times[k], chosen, reference_frames[k]);
     const task_reply got = context.student.run(task::frames, student_request.data());
     if (!got.ok) {
         if (got.status == reply_status::shader_error)
@@ -118,24 +131,6 @@ check_result check_images(const grading_context& context) {
     } catch (const wire_error&) {
         return errored(result, got, "sent images of the wrong size");
     }
-
-    const student_choices chosen = choices(context);
-    result.notes = chosen.notes;
-    fw::byte_writer reference_request;
-    reference_request.i32(w), reference_request.i32(h);
-    reference_request.u32(static_cast<std::uint32_t>(times.size()));
-    for (std::size_t k = 0; k < times.size(); ++k) {
-        // The student's eased value belongs to the parameter at the student's rate; where its
-        // choose_poses went elsewhere, the reference eases that parameter itself.
-        const pose_blend b = blend_at(chosen.rate, times[k], pose_count);
-        const bool same_t = std::abs(student_frames[k].blend.t - b.t) <=
-                            parameter_tolerance(chosen.rate, times[k], context.config.tolerance.parameter);
-        put_frame(reference_request, times[k], chosen.rate, pose_count,
-                  chosen.own_easing && same_t ? &student_frames[k] : nullptr);
-    }
-    const task_reply want = context.reference.run(task::frames, reference_request.data());
-    if (!want.ok) throw grader_error("the reference failed to render: " + want.problem);
-    const std::vector<drawn_frame> reference_frames = read_frames(want.payload, times.size(), frame_bytes);
 
     const std::filesystem::path dir = context.out_dir / "images";
     std::filesystem::create_directories(dir);

@@ -30,20 +30,6 @@ uniform_reply read_reply(const std::string& payload) {
     return r;
 }
 
-// Distinct, recognisable values per bone: every component differs, so a swap shows.
-std::vector<bone_pose> known_transforms() {
-    std::vector<bone_pose> poses;
-    for (int i = 0; i < max_bones; ++i) {
-        const float a = 0.1f + 0.02f * static_cast<float>(i);
-        const glm::quat q = glm::normalize(
-            glm::quat(std::cos(a), 0.3f * std::sin(a), 0.5f * std::sin(a), 0.8f * std::sin(a)));
-        poses.push_back({q,
-                         1.f + 0.01f * static_cast<float>(i + 1),
-                         {0.1f * static_cast<float>(i), -0.5f, 2.f + 0.03f * static_cast<float>(i)}});
-    }
-    return poses;
-}
-
 bool near(float a, float b, float tolerance) {
     return std::abs(a - b) <= tolerance;
 }
@@ -242,9 +228,25 @@ std::string value_diagnosis(const uniform_reply& r, const std::vector<bone_pose>
 
 } // namespace
 
+// Distinct, recognisable values per bone: every component differs, so a swap shows. The hidden
+// checks shift them by an angle drawn from their seed: values the student kit never sent.
+std::vector<bone_pose> stage2_transforms(const grader_config& config) {
+    const float shift = config.hidden_inputs ? 0.05f + 0.001f * static_cast<float>(config.seed % 997) : 0.f;
+    std::vector<bone_pose> poses;
+    for (int i = 0; i < max_bones; ++i) {
+        const float a = 0.1f + shift + 0.02f * static_cast<float>(i);
+        const glm::quat q = glm::normalize(
+            glm::quat(std::cos(a), 0.3f * std::sin(a), 0.5f * std::sin(a), 0.8f * std::sin(a)));
+        poses.push_back({q,
+                         1.f + 0.01f * static_cast<float>(i + 1),
+                         {0.1f * static_cast<float>(i), -0.5f, 2.f + 0.03f * static_cast<float>(i)}});
+    }
+    return poses;
+}
+
 check_result check_stage2(const grading_context& context) {
     check_result result = start_check(context, "stage2", "Stage 2. Bone uniforms");
-    const std::vector<bone_pose> sent = known_transforms();
+    const std::vector<bone_pose> sent = stage2_transforms(context.config);
     fw::byte_writer request;
     put_bone_poses(request, sent);
     const task_reply reply = context.student.run(task::uniforms, request.data());

@@ -84,7 +84,8 @@ glm::quat turn(float degrees, glm::vec3 axis) {
 
 // Pairs that tell slerp from lerp and nlerp (120 degrees apart), the short way from the long one
 // (a negative dot product), plus every bone of each consecutive pair of the model's poses.
-std::vector<interpolation_case> interpolation_cases(const model& m) {
+std::vector<interpolation_case> interpolation_cases(const grading_context& context) {
+    const model& m = context.human;
     std::vector<interpolation_case> cases{
         {{turn(0, {0, 0, 1}), 1.f, {0, 0, 0}}, {turn(120, {0, 0, 1}), 2.f, {1, 2, 3}}, 0.25f},
         {{turn(10, {1, 1, 0}), 0.8f, {0, 1, 0}}, {turn(130, {1, 1, 0}), 1.2f, {0, 0, 1}}, 0.6f},
@@ -94,6 +95,12 @@ std::vector<interpolation_case> interpolation_cases(const model& m) {
     for (std::size_t k = 0; k < m.poses.size(); ++k)
         for (std::size_t i = 0; i < m.bones.size(); ++i)
             cases.push_back({m.poses[k][i], m.poses[(k + 1) % m.poses.size()][i], 0.35f});
+    // The hidden checks: pairs of random transforms at parameters the student kit never asked.
+    if (context.config.hidden_inputs) {
+        const std::vector<bone_pose> random = random_transforms(context.config.seed, 2 * max_bones);
+        for (int i = 0; i < max_bones; ++i)
+            cases.push_back({random[2 * i], random[2 * i + 1], 0.05f + 0.9f * static_cast<float>(i) / max_bones});
+    }
     return cases;
 }
 
@@ -258,7 +265,7 @@ check_result check_stage4(const grading_context& context) {
     // A second count, never the model's: a count written into the code shows on one of the two.
     const rate_answers main = ask_rate(context, pose_count), other = ask_rate(context, pose_count + 3);
 
-    const std::vector<interpolation_case> cases = interpolation_cases(context.human);
+    const std::vector<interpolation_case> cases = interpolation_cases(context);
     fw::byte_writer interpolate_request;
     interpolate_request.u32(static_cast<std::uint32_t>(cases.size()));
     for (const auto& c : cases)

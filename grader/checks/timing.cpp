@@ -61,8 +61,13 @@ std::string sample(float t, float value) {
 
 std::vector<float> easing_parameters(const grader_config& config) {
     std::vector<float> parameters;
-    for (std::size_t i = 0; i < dense_easing_samples; ++i)
-        parameters.push_back(static_cast<float>(i) / static_cast<float>(dense_easing_samples - 1));
+    // The hidden checks sample between the public samples (the ends stay: they are the properties).
+    const float shift = config.hidden_inputs ? 0.1f + 0.8f * static_cast<float>(config.seed % 1000) / 1000.f : 0.f;
+    for (std::size_t i = 0; i < dense_easing_samples; ++i) {
+        const bool end = i == 0 || i + 1 == dense_easing_samples;
+        parameters.push_back((static_cast<float>(i) + (end ? 0.f : shift)) /
+                             static_cast<float>(dense_easing_samples - 1));
+    }
     for (float time : config.times) parameters.push_back(time - std::floor(time));
     return parameters;
 }
@@ -110,9 +115,11 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
                                     sample(parameters[i + 1], values[i + 1])});
             break;
         }
-    const double span = static_cast<double>(slope_span) / static_cast<double>(n - 1);
-    a.start_slope = (values[slope_span] - values[0]) / span;
-    a.end_slope = (values[n - 1] - values[n - 1 - slope_span]) / span;
+    // Over the parameters asked (the hidden checks' lie between the public ones).
+    a.start_slope = (values[slope_span] - values[0]) /
+                    (static_cast<double>(parameters[slope_span]) - parameters[0]);
+    a.end_slope = (values[n - 1] - values[n - 1 - slope_span]) /
+                  (static_cast<double>(parameters[n - 1]) - parameters[n - 1 - slope_span]);
     a.slows_at_start = a.start_slope < slow_slope;
     a.slows_at_end = a.end_slope < slow_slope;
 

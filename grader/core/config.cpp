@@ -93,6 +93,21 @@ class section {
             values.push_back(number<float>(list[k], where(key) + "[" + std::to_string(k) + "]", min, max));
     }
 
+    // A list of folder names (strings), possibly empty.
+    void read_paths(const char* key, std::vector<std::filesystem::path>& values) {
+        known_.push_back(key);
+        if (!object_.contains(key)) return;
+        const json& list = object_.at(key);
+        if (!list.is_array()) throw grader_error(where(key) + ": expected a list of folder names, got " + shown(list));
+        values.clear();
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            if (!list[k].is_string() || list[k].get<std::string>().empty())
+                throw grader_error(where(key) + "[" + std::to_string(k) + "]: expected a folder name, got " +
+                                   shown(list[k]));
+            values.emplace_back(list[k].get<std::string>());
+        }
+    }
+
     section sub(const char* key) {
         known_.push_back(key);
         static const json empty = json::object(); // a missing section: the defaults stay
@@ -210,13 +225,13 @@ json parse_document(std::string_view text, const std::string& name) {
 
 } // namespace
 
-grader_config load_config(const std::filesystem::path& file) {
-    return parse_config(read_file(file), file.string());
+grader_config load_config(const std::filesystem::path& file, const grader_config& base) {
+    return parse_config(read_file(file), file.string(), base);
 }
 
-grader_config parse_config(std::string_view text, const std::string& name) {
+grader_config parse_config(std::string_view text, const std::string& name, const grader_config& base) {
     const json document = parse_document(text, name);
-    grader_config c;
+    grader_config c = base;
     section root(document, name, "");
     section points = root.sub("points");
     for (auto& [id, value] : c.points) points.read(id.c_str(), value, 0, 1e6);
@@ -247,6 +262,20 @@ grader_config parse_config(std::string_view text, const std::string& name) {
     box.read_flag("bubblewrap", c.sandbox.bubblewrap);
     box.read("first_user_id", c.sandbox.first_user_id, 1000, 4e9); // not a system user
     box.finish();
+    section hidden = root.sub("hidden");
+    hidden.read_flag("enabled", c.hidden.enabled);
+    hidden.read_list("times", c.hidden.times, 0, std::numeric_limits<float>::max());
+    hidden.read_list("image_times", c.hidden.image_times, 0, std::numeric_limits<float>::max());
+    hidden.read("random_poses", c.hidden.random_poses, 1, 1000);
+    hidden.read("seed", c.hidden.seed);
+    hidden.read_paths("models", c.hidden.models);
+    section hidden_points = hidden.sub("points");
+    for (auto& [id, value] : c.hidden.points) hidden_points.read(id.c_str(), value, 0, 1e6);
+    hidden_points.finish();
+    hidden.read_flag("details", c.hidden.details);
+    hidden.finish();
+    if (c.hidden.enabled && (c.hidden.times.empty() || c.hidden.image_times.empty()))
+        throw grader_error(name + ": hidden: enabled needs times and image_times of its own");
     root.finish();
     return c;
 }

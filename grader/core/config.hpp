@@ -27,6 +27,21 @@ struct tolerances {
     float image_failing_fraction = 0.002f; // images: the fraction of pixels allowed to fail
 };
 
+// The instructor's hidden checks, graded with the reference at hand only: every check again on
+// inputs that the student kit's golden data does not hold (other set times, random poses and
+// transforms drawn from `seed`) and on other models. The settings live in
+// grader/config/hidden.json, which the kit leaves out; built in, there are none.
+struct hidden_settings {
+    bool enabled = false;
+    std::vector<float> times, image_times;
+    int random_poses = 6;
+    std::uint32_t seed = 0;
+    std::vector<std::filesystem::path> models; // other model folders, relative to the project
+    std::map<std::string, double> points{{"stage1", 10}, {"stage2", 7.5}, {"stage3", 12.5},
+                                         {"stage4", 10}, {"stage5", 5},   {"images", 5}};
+    bool details = true; // whether console and report.md show their details (report.json always does)
+};
+
 struct grader_config {
     std::map<std::string, double> points{{"stage1", 20}, {"stage2", 15}, {"stage3", 25},
                                          {"stage4", 20}, {"stage5", 10}, {"images", 10}};
@@ -47,6 +62,10 @@ struct grader_config {
                                   .output_bytes = 256u << 10,
                                   .reply_bytes = 0};
     sandbox_settings sandbox;
+    hidden_settings hidden;
+    // Not a key of the file: set for the hidden checks' own gradings, where stage 2 uploads and
+    // stage 4 interpolates transforms drawn from `seed` besides (or instead of) the fixed ones.
+    bool hidden_inputs = false;
 };
 
 // Reads a JSON config over the defaults; throws grader_error naming the file and the key for an
@@ -54,10 +73,11 @@ struct grader_config {
 // zero, a limit of zero...), so that a typo never passes silently. One line: "file: key: what".
 // A number must fit its setting as it is: a whole number written as one for counts, sizes and the
 // seed (no 2.5, no 192.0, no true for 1), within float's range for a float.
-grader_config load_config(const std::filesystem::path& file);
+// `base`: the settings the file changes (the defaults, or grader/config/hidden.json's).
+grader_config load_config(const std::filesystem::path& file, const grader_config& base = {});
 
 // The same on a config's text already in memory (the fuzz target uses this); `name` stands for the
 // file's path in the messages.
-grader_config parse_config(std::string_view text, const std::string& name);
+grader_config parse_config(std::string_view text, const std::string& name, const grader_config& base = {});
 
 } // namespace grader

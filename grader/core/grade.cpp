@@ -2,6 +2,8 @@
 
 #include "checks/checks.hpp"
 #include "core/fingerprint.hpp"
+#include "core/hidden_checks.hpp"
+#include "golden/golden_source.hpp"
 #include "model/load_model.hpp"
 
 #include <algorithm>
@@ -47,13 +49,13 @@ struct timed {
 
 // Everything a reference reply depends on besides the request: a change to any of these makes
 // the cached replies of the reference unreachable.
-std::string reference_salt(const grade_request& request) {
+std::string reference_salt(const grade_request& request, const std::filesystem::path& model_dir) {
     fingerprint f;
     f.add_file(request.recipe.runner).add_file(request.recipe.reference_library_dir / "libstages.so");
     for (const char* file : {"reference/skinning.vert", "shaders/shading.frag", "shaders/lines.vert",
                              "shaders/lines.frag", "grader/shaders/uniform_probe.vert"})
         f.add_file(request.recipe.source_dir / file);
-    for (const auto& entry : std::filesystem::directory_iterator(request.model_dir)) f.add_file(entry.path());
+    for (const auto& entry : std::filesystem::directory_iterator(model_dir)) f.add_file(entry.path());
     return f.hex();
 }
 
@@ -105,6 +107,77 @@ std::vector<check_result> run_checks(std::vector<std::function<check_result()>> 
     return results;
 }
 
+// What every grading of one submission shares: its build, its sandbox, its copied shader.
+struct grading_setup {
+    const grade_request& request;
+    const stages_build& build;
+    const sandbox& box;
+    process_limits limits;
+    std::filesystem::path shader; // the student's, where the children's user may read it
+    std::filesystem::path work;   // the children's scratch folders
+};
+
+// The six checks on `m` (in `model_dir`) with `config`, against the reference run as a child, or
+// against `golden` where given; `record`, where given, receives the reference's answers.
+std::vector<check_result> grade_on(const grading_setup& s, const grader_config& config, const model& m,
+                                   const std::filesystem::path& model_dir, const std::string& name,
+                                   const std::filesystem::path& out_dir, const golden_source* golden,
+                                   golden_data* record) {
+    const grade_request& request = s.request;
+    const std::filesystem::path work = s.work / name;
+    task_runner student(request.recipe, s.build.library_dir, s.shader, model_dir, work / "student", s.limits,
+                        s.box);
+    // Stage 3 runs the student's shader with the grader's uniforms: no stage functions at all.
+    task_runner student_shader(request.recipe, request.recipe.no_stages_library_dir, s.shader, model_dir,
+                               work / "student-shader", s.limits, s.box);
+    for (task_runner* runner : {&student, &student_shader}) runner->keep_compiled_shaders(request.cache_dir);
+    std::optional<task_runner> reference_runner;
+    if (!golden) {
+        reference_runner.emplace(request.recipe, request.recipe.reference_library_dir,
+                                 request.recipe.source_dir / "reference/skinning.vert", model_dir,
+                                 work / "reference", s.limits, s.box);
+        reference_runner->cache_replies(request.cache_dir / "reference-replies", reference_salt(request, model_dir));
+        reference_runner->keep_compiled_shaders(request.cache_dir);
+    }
+    const task_source& answers = golden ? static_cast<const task_source&>(*golden) : *reference_runner;
+    std::optional<recording_source> recorder;
+    if (record) recorder.emplace(answers);
+    const grading_context context{config, m, student, recorder ? *recorder : answers, student_shader, out_dir};
+    const auto reference_globals = reference_compositions(context);
+
+    const stages_build& build = s.build;
+    using check = std::function<check_result()>;
+    auto compiled = [&](check run, const char* id, const char* title) -> check {
+        if (build.ok) return run;
+        return [&, id, title] { return not_compiled(context, id, title, build); };
+    };
+    std::vector<check_result> checks = run_checks(
+        {
+            compiled([&] { return check_stage1(context, reference_globals); }, "stage1",
+                     "Stage 1. Static pose"),
+            compiled([&] { return check_stage2(context); }, "stage2", "Stage 2. Bone uniforms"),
+            [&] {
+                return check_stage3(context, reference_globals);
+            }, // the shader alone: graded whatever the C++ does
+            compiled([&] { return check_stage4(context); }, "stage4",
+                     "Stage 4. Interpolation between the poses"),
+            compiled([&] { return check_stage5(context); }, "stage5", "Stage 5. Easing"),
+            compiled([&] { return check_images(context); }, "images", "Images: the whole animation"),
+        },
+        {2, 5, 1, 0, 3, 4}); // stage 3 and the images render hundreds of thousands of vertices
+
+    // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
+    check_result& images = checks.back();
+    const bool nothing_done = std::all_of(checks.begin(), checks.end() - 1, [](const check_result& c) {
+        return c.outcome == verdict::not_implemented;
+    });
+    if (nothing_done && images.outcome == verdict::fail)
+        images.outcome = verdict::not_implemented, images.diagnosis = "not implemented yet",
+        images.details.clear();
+    if (record) *record = recorder->recorded(golden_about(config, request.model, model_dir));
+    return checks;
+}
+
 } // namespace
 
 model_summary check_model(const std::filesystem::path& folder, const std::string& shown) {
@@ -151,49 +224,38 @@ grade_report grade(const grade_request& request) {
     std::filesystem::create_directories(shader.parent_path());
     std::filesystem::copy_file(request.work.vertex_shader, shader,
                                std::filesystem::copy_options::overwrite_existing);
-    const std::filesystem::path reference_shader = request.recipe.source_dir / "reference/skinning.vert";
-    task_runner reference(request.recipe, request.recipe.reference_library_dir, reference_shader,
-                          request.model_dir, work / "reference", stage_limits, box);
-    reference.cache_replies(request.cache_dir / "reference-replies", reference_salt(request));
-    task_runner student(request.recipe, build.library_dir, shader, request.model_dir, work / "student",
-                        stage_limits, box);
-    task_runner student_shader(request.recipe, request.recipe.reference_library_dir, shader,
-                               request.model_dir, work / "student-shader", stage_limits, box);
-    for (task_runner* runner : {&reference, &student, &student_shader})
-        runner->keep_compiled_shaders(request.cache_dir);
-    const grading_context context{config, human, student, reference, student_shader, request.out_dir};
-    const auto reference_globals = reference_compositions(context);
+    const grading_setup setup{request, build, box, stage_limits, shader, work};
+    // The reference: a child process like the student's, or its answers recorded in the kit.
+    std::optional<golden_source> golden;
+    if (request.golden) golden.emplace(request.golden, request.golden_file);
+    std::vector<check_result> checks;
+    {
+        const timed t{"checks"};
+        checks = grade_on(setup, config, human, request.model_dir, "public", request.out_dir,
+                          golden ? &*golden : nullptr, request.record);
+    }
 
-    using check = std::function<check_result()>;
-    auto compiled = [&](check run, const char* id, const char* title) -> check {
-        if (build.ok) return run;
-        return [&, id, title] { return not_compiled(context, id, title, build); };
-    };
-    std::optional<timed> all_checks{"checks"};
-    std::vector<check_result> checks = run_checks(
-        {
-            compiled([&] { return check_stage1(context, reference_globals); }, "stage1",
-                     "Stage 1. Static pose"),
-            compiled([&] { return check_stage2(context); }, "stage2", "Stage 2. Bone uniforms"),
-            [&] {
-                return check_stage3(context, reference_globals);
-            }, // the shader alone: graded whatever the C++ does
-            compiled([&] { return check_stage4(context); }, "stage4",
-                     "Stage 4. Interpolation between the poses"),
-            compiled([&] { return check_stage5(context); }, "stage5", "Stage 5. Easing"),
-            compiled([&] { return check_images(context); }, "images", "Images: the whole animation"),
-        },
-        {2, 5, 1, 0, 3, 4}); // stage 3 and the images render hundreds of thousands of vertices
-
-    all_checks.reset();
-    // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
-    check_result& images = checks.back();
-    const bool nothing_done = std::all_of(checks.begin(), checks.end() - 1, [](const check_result& c) {
-        return c.outcome == verdict::not_implemented;
-    });
-    if (nothing_done && images.outcome == verdict::fail)
-        images.outcome = verdict::not_implemented, images.diagnosis = "not implemented yet",
-        images.details.clear();
+    // The instructor's hidden checks: every check again on inputs and models the kit never sees.
+    if (config.hidden.enabled && !request.golden) {
+        const timed t{"hidden checks"};
+        const grader_config hidden = hidden_grading_config(config);
+        std::vector<hidden_run> runs;
+        runs.push_back({"with other inputs (seed " + std::to_string(config.hidden.seed) + ")",
+                        grade_on(setup, hidden, human, request.model_dir, "hidden-inputs",
+                                 request.out_dir / "hidden" / "inputs", nullptr, nullptr)});
+        for (std::size_t k = 0; k < config.hidden.models.size(); ++k) {
+            const std::filesystem::path dir = hidden_model_dir(config.hidden.models[k], request.recipe.source_dir);
+            const model other = load_hidden_model(dir, config.hidden.models[k]);
+            const model_summary summary{config.hidden.models[k].string(), static_cast<int>(other.bones.size()),
+                                        static_cast<int>(other.poses.size()),
+                                        static_cast<int>(other.skin.vertices.size())};
+            runs.push_back({"on " + summary.text(),
+                            grade_on(setup, hidden, other, dir, "hidden-model-" + std::to_string(k),
+                                     request.out_dir / "hidden" / ("model_" + std::to_string(k)), nullptr,
+                                     nullptr)});
+        }
+        for (std::size_t i = 0, n = checks.size(); i < n; ++i) checks.push_back(combine_hidden(checks[i], runs, i, config));
+    }
 
     std::error_code ignored;
     std::filesystem::remove_all(work, ignored);
@@ -201,9 +263,11 @@ grade_report grade(const grade_request& request) {
     grade_report report;
     report.submission = request.work.folder.string();
     report.model = request.model;
+    report.mode = request.golden ? "public" : "reference";
     report.ignored_files = request.work.ignored_files;
     report.protections = box.protections();
     report.checks = std::move(checks);
+    report.hidden = hidden_summary_of(config, request.golden != nullptr);
     return report;
 }
 

@@ -3,10 +3,12 @@
 
 #include "core/config.hpp"
 #include "core/report.hpp"
+#include "golden/golden_file.hpp"
 #include "submission/build_stages.hpp"
 #include "submission/submission.hpp"
 
 #include <filesystem>
+#include <memory>
 
 namespace grader {
 
@@ -18,6 +20,13 @@ struct grade_request {
     model_summary model;             // what the reports say of it (check_model)
     std::filesystem::path out_dir;   // images and the child processes' working folders
     std::filesystem::path cache_dir; // compiled submissions
+    // Public mode: the reference's answers come from this golden data (read and checked against
+    // the config and model by load_golden), and no reference runs (the student kit has none).
+    // Null: the reference runs.
+    std::shared_ptr<const golden_data> golden;
+    std::string golden_file; // its name, for messages
+    // When set, every answer the reference gives is recorded here (grade --write-golden).
+    golden_data* record = nullptr;
 };
 
 // Throws grader_error when the grader itself cannot run (the reference fails, files are missing).

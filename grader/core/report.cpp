@@ -42,3 +42,15 @@ bool grade_report::all_passed() const {
 }
 
 } // namespace grader
+
+namespace grader {
+
+std::string hidden_summary::text() const {
+    std::string t = "seed " + std::to_string(seed) + ", " + std::to_string(random_poses) + " random poses, " +
+                    std::to_string(times.size()) + " set times, " + std::to_string(image_times.size()) +
+                    " image times";
+    for (std::size_t k = 0; k < models.size(); ++k) t += (k == 0 ? "; also on " : ", ") + models[k];
+    return t;
+}
+
+} // namespace grader

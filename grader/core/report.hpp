@@ -2,6 +2,7 @@
 // What grading produces: one result per check, in the order the slides teach the stages.
 // The report writers (console, JSON, JUnit, Markdown) only read these.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct check_result {
     // What the grader saw that is not a fault, whatever the verdict: which of the choices the
     // slides leave open the student took ("easing: smootherstep", "pose rate: 2 poses per time unit").
     std::vector<std::string> notes{};
+    // An instructor's check on inputs the student kit never sees (core/hidden_checks.hpp).
+    bool hidden = false;
 };
 
 // The model the submission was graded on (grade --model), for whoever reads the grade later.
@@ -37,10 +40,26 @@ struct model_summary {
     std::string text() const;
 };
 
+// What the hidden checks asked, so that a grade can be reproduced (and a seed drawn again).
+struct hidden_summary {
+    bool graded = false;
+    std::uint32_t seed = 0;
+    int random_poses = 0;
+    std::vector<float> times, image_times;
+    std::vector<std::string> models;
+    bool details = true; // whether console and report.md show the hidden checks' details
+    // "seed 7207, 6 random poses, 7 set times, 3 image times; also on assets/short_human"
+    std::string text() const;
+};
+
 struct grade_report {
     std::string submission; // the folder graded, as given
     model_summary model;
-    std::vector<check_result> checks;
+    // "reference": graded against the reference run beside it; "public": against its recorded
+    // answers (the student kit's golden data), which gives the same points and diagnoses.
+    std::string mode = "reference";
+    std::vector<check_result> checks; // the public checks, then the hidden ones
+    hidden_summary hidden;
     std::vector<std::string> ignored_files; // files in the submission folder that were not used
     std::vector<std::string> protections;   // what confined the student's code (sandbox.hpp)
     double points() const;

@@ -4,7 +4,7 @@
 // what went wrong in words a student understands.
 
 #include "core/shader_cache.hpp"
-#include "runner/protocol.hpp"
+#include "core/task_source.hpp"
 #include "sandbox/child_process.hpp"
 #include "sandbox/sandbox.hpp"
 #include "submission/build_stages.hpp"
@@ -18,15 +18,7 @@
 
 namespace grader {
 
-struct task_reply {
-    bool ok = false;
-    reply_status status = reply_status::runner_error;
-    std::string payload; // when ok
-    std::string problem; // when not ok: "crashed with a segmentation fault (SIGSEGV)", ...
-    std::string output;  // what the child printed (capped), for the report's details
-};
-
-class task_runner {
+class task_runner : public task_source {
   public:
     // `library_dir` holds the libstages.so to run; `vertex_shader` is the skinning shader to use.
     // Each child gets an empty folder of its own in `work_dir`, removed when it ends.
@@ -36,7 +28,7 @@ class task_runner {
 
     // Two checks that ask the same small question (stage 5 and the images both need the easing)
     // get the answer of one child: the first asks, the other waits for it.
-    task_reply run(task t, const std::string& request) const;
+    task_reply run(task t, const std::string& request) const override;
 
     // Keeps successful replies in `dir`, named by the request and `salt` (which must change with
     // anything else that changes a reply): for the reference, whose replies never change.

@@ -203,9 +203,19 @@ void write_console(std::ostream& out, const grade_report& report, bool colour) {
     // Said first: marks from another model than the course's usual one mean something else.
     if (!report.model.folder.empty())
         out << truncate("Model: " + display::one_line(report.model.text()), line_width) << '\n';
+    if (report.mode == "public")
+        out << truncate("Public checks, against the reference's recorded answers; the instructor's grading "
+                        "adds hidden ones",
+                        line_width)
+            << '\n';
+    bool hidden_heading = false;
     for (const check_result& check : report.checks) {
+        if (check.hidden && !hidden_heading) {
+            hidden_heading = true;
+            out << truncate("Hidden checks (" + report.hidden.text() + "):", line_width) << '\n';
+        }
         write_check_line(out, check, c, colour);
-        if (check.outcome != verdict::pass) write_details(out, check);
+        if (check.outcome != verdict::pass && (!check.hidden || report.hidden.details)) write_details(out, check);
         write_notes(out, check);
     }
     write_ignored_files(out, report);

@@ -47,6 +47,7 @@ json check_json(const check_result& check) {
     c["diagnosis"] = text(check.diagnosis);
     c["details"] = text_list(check.details);
     c["notes"] = text_list(check.notes);
+    c["visibility"] = check.hidden ? "hidden" : "public";
     return c;
 }
 
@@ -56,6 +57,7 @@ std::string to_json(const grade_report& report) {
     json j;
     j["schema"] = json_report_schema;
     j["submission"] = text(report.submission);
+    j["mode"] = text(report.mode);
     j["model"] = {{"folder", text(report.model.folder)},
                   {"bones", report.model.bones},
                   {"poses", report.model.poses},
@@ -65,6 +67,14 @@ std::string to_json(const grade_report& report) {
     j["passed"] = report.all_passed();
     j["checks"] = json::array();
     for (const check_result& check : report.checks) j["checks"].push_back(check_json(check));
+    if (report.hidden.graded)
+        j["hidden"] = {{"seed", report.hidden.seed},
+                       {"random_poses", report.hidden.random_poses},
+                       {"times", report.hidden.times},
+                       {"image_times", report.hidden.image_times},
+                       {"models", text_list(report.hidden.models)}};
+    else
+        j["hidden"] = nullptr;
     j["ignored_files"] = text_list(report.ignored_files);
     j["protections"] = text_list(report.protections);
     // The text is already valid UTF-8; `replace` only makes sure dump can never throw on it.

@@ -63,10 +63,10 @@ std::string code_block(const std::vector<std::string>& lines) {
     return fence + "text\n" + body + fence + "\n";
 }
 
-std::string failing_section(const check_result& c) {
+std::string failing_section(const check_result& c, bool details) {
     std::string md = "\n### " + inline_text(c.title) + ": " + to_string(c.outcome) + "\n\n";
     if (!c.diagnosis.empty()) md += "**Diagnosis:** " + inline_text(c.diagnosis) + "\n";
-    if (!c.details.empty()) md += "\n" + code_block(c.details);
+    if (details && !c.details.empty()) md += "\n" + code_block(c.details);
     return md;
 }
 
@@ -103,11 +103,16 @@ std::string to_markdown(const grade_report& report) {
         "## Skinning grader: " + display::format_score(report.points(), report.max_points()) + "\n\n";
     if (!report.submission.empty()) md += "**Submission:** " + inline_text(report.submission) + "\n\n";
     if (!report.model.folder.empty()) md += "**Model:** " + inline_text(report.model.text()) + "\n\n";
+    if (report.mode == "public")
+        md += "Public checks, against the reference's recorded answers; the instructor's grading adds "
+              "hidden ones.\n\n";
+    if (report.hidden.graded)
+        md += "**Hidden checks:** " + inline_text(report.hidden.text()) + "\n\n";
     md += table(report);
     md += notes(report);
     md += ignored_files(report);
     for (const check_result& c : report.checks)
-        if (c.outcome != verdict::pass) md += failing_section(c);
+        if (c.outcome != verdict::pass) md += failing_section(c, !c.hidden || report.hidden.details);
     md += protections(report);
     return md;
 }

@@ -38,6 +38,10 @@ build_recipe load_recipe(const fs::path& file) {
             r.runner = value;
         else if (key == "reference_library_dir")
             r.reference_library_dir = value;
+        else if (key == "no_stages_library_dir")
+            r.no_stages_library_dir = value;
+        else if (key == "golden")
+            r.golden = value;
         else if (key == "source_dir")
             r.source_dir = value;
         else

@@ -18,7 +18,9 @@ struct build_recipe {
     std::vector<std::string> include_dirs;
     bool sanitized = false;                      // sanitizer builds cannot take a memory limit
     std::filesystem::path runner;                // student_runner
-    std::filesystem::path reference_library_dir; // holds the reference's libstages.so
+    std::filesystem::path reference_library_dir; // the reference's libstages.so; empty in the student kit
+    std::filesystem::path no_stages_library_dir; // a libstages.so whose functions all throw (stage 3)
+    std::filesystem::path golden;                // the reference's recorded answers (public mode)
     std::filesystem::path source_dir;            // the project
 };
 

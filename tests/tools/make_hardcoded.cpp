@@ -1,0 +1,209 @@
+// make_hardcoded GOLDEN MODEL_DIR OUT_DIR: writes OUT_DIR/stages.cpp, a submission that knows the
+// answers to the public checks and nothing else — what a student would hand in after dumping the
+// kit's golden data. Its functions look their inputs up in tables of every call the public
+// grading makes (the golden data's questions, choose_poses at the grader's times, and the calls
+// behind each image), answered by the reference linked here; any other input gets the skeleton's
+// value. The hidden checks must catch it (tests/test_grader_mutants.cpp, HardCoded).
+
+#include "checks/checks.hpp"
+#include "checks/timing.hpp"
+#include "golden/golden_file.hpp"
+#include "model/load_model.hpp"
+#include "runner/wire.hpp"
+#include "stages.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace {
+
+using namespace grader;
+
+std::string f(float x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%af", static_cast<double>(x));
+    return text;
+}
+
+std::string pose_text(const bone_pose& p) {
+    return "{" + f(p.rotation.w) + "," + f(p.rotation.x) + "," + f(p.rotation.y) + "," + f(p.rotation.z) + "," +
+           f(p.scale) + "," + f(p.translation.x) + "," + f(p.translation.y) + "," + f(p.translation.z) + "}";
+}
+
+std::string list_text(const std::vector<bone_pose>& poses) {
+    std::string t = "{";
+    for (const bone_pose& p : poses) t += pose_text(p) + ",";
+    return t + "}";
+}
+
+struct tables {
+    std::vector<std::pair<pose, pose>> compose;
+    std::vector<std::pair<std::vector<bone_pose>, int>> uploads;
+    std::vector<std::tuple<float, int, pose_blend>> choose;
+    std::vector<std::tuple<bone_pose, bone_pose, float, bone_pose>> interpolate;
+    std::vector<std::pair<float, float>> ease;
+};
+
+void add_compose(tables& t, const model& m, const pose& in) {
+    const pose out = compose_pose(m.bones, in);
+    t.compose.push_back({in, out});
+    t.uploads.push_back({out, 0});
+}
+
+const char* program = R"(
+namespace {
+bool same(const bone_pose& p, const pose8& q) {
+    const float a[8] = {p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z, p.scale,
+                        p.translation.x, p.translation.y, p.translation.z};
+    return std::memcmp(a, &q, sizeof a) == 0;
+}
+bone_pose make(const pose8& q) {
+    bone_pose p;
+    p.rotation = glm::quat(q.w, q.x, q.y, q.z);
+    p.scale = q.s;
+    p.translation = glm::vec3(q.tx, q.ty, q.tz);
+    return p;
+}
+template <class List> bool same_list(const std::vector<bone_pose>& poses, const List& list) {
+    if (poses.size() != list.size()) return false;
+    for (std::size_t i = 0; i < poses.size(); ++i)
+        if (!same(poses[i], list[i])) return false;
+    return true;
+}
+} // namespace
+
+std::vector<bone_pose> compose_pose(const std::vector<bone>& bones, const pose& pose) {
+    for (const auto& [in, out] : compose_table)
+        if (same_list(pose, in)) {
+            std::vector<bone_pose> result;
+            for (const pose8& q : out) result.push_back(make(q));
+            return result;
+        }
+    return std::vector<bone_pose>(bones.size()); // the skeleton's rest pose
+}
+
+bone_uniform_locations find_bone_uniforms(GLuint program) {
+    bone_uniform_locations locations;
+    for (int i = 0; i < max_bones; ++i) {
+        const std::string k = "[" + std::to_string(i) + "]";
+        locations.rotation[i] = glGetUniformLocation(program, ("bone_rotation" + k).c_str());
+        locations.translation[i] = glGetUniformLocation(program, ("bone_translation" + k).c_str());
+        locations.scale[i] = glGetUniformLocation(program, ("bone_scale" + k).c_str());
+    }
+    return locations;
+}
+
+void upload_bone_uniforms(const bone_uniform_locations& locations, const std::vector<bone_pose>& bone_poses) {
+    bool known = false;
+    for (const auto& list : upload_table) known = known || same_list(bone_poses, list);
+    if (!known) return; // the skeleton uploads nothing
+    for (std::size_t i = 0; i < bone_poses.size() && i < max_bones; ++i) {
+        const bone_pose& p = bone_poses[i];
+        glUniform4f(locations.rotation[i], p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+        glUniform3f(locations.translation[i], p.translation.x, p.translation.y, p.translation.z);
+        glUniform1f(locations.scale[i], p.scale);
+    }
+}
+
+pose_blend choose_poses(float time, int pose_count) {
+    for (const auto& c : choose_table)
+        if (c.time == time && c.count == pose_count) return pose_blend{c.current, c.next, c.t};
+    return pose_blend{};
+}
+
+bone_pose interpolate(const bone_pose& a, const bone_pose& b, float t) {
+    for (const auto& c : interpolate_table)
+        if (c.t == t && same(a, c.a) && same(b, c.b)) return make(c.result);
+    return a;
+}
+
+float ease(float t) {
+    for (const auto& [in, out] : ease_table)
+        if (in == t) return out;
+    return t;
+}
+)";
+
+std::string write(const tables& t) {
+    std::ostringstream s;
+    s << "// Generated by tests/tools/make_hardcoded.cpp: the public checks' answers, written into the code.\n"
+         "#include \"stages.hpp\"\n#include <cstring>\n#include <string>\n#include <vector>\n\nnamespace {\n"
+         "struct pose8 { float w, x, y, z, s, tx, ty, tz; };\n";
+    s << "const std::vector<std::pair<std::vector<pose8>, std::vector<pose8>>> compose_table{\n";
+    for (const auto& [in, out] : t.compose) s << "{" << list_text(in) << "," << list_text(out) << "},\n";
+    s << "};\nconst std::vector<std::vector<pose8>> upload_table{\n";
+    for (const auto& [list, unused] : t.uploads) s << list_text(list) << ",\n";
+    s << "};\nstruct choice { float time; int count, current, next; float t; };\nconst std::vector<choice> choose_table{\n";
+    for (const auto& [time, count, b] : t.choose)
+        s << "{" << f(time) << "," << count << "," << b.current << "," << b.next << "," << f(b.t) << "},\n";
+    s << "};\nstruct interpolation { pose8 a, b; float t; pose8 result; };\n"
+         "const std::vector<interpolation> interpolate_table{\n";
+    for (const auto& [a, b, x, r] : t.interpolate)
+        s << "{" << pose_text(a) << "," << pose_text(b) << "," << f(x) << "," << pose_text(r) << "},\n";
+    s << "};\nconst std::vector<std::pair<float, float>> ease_table{\n";
+    for (const auto& [in, out] : t.ease) s << "{" << f(in) << "," << f(out) << "},\n";
+    s << "};\n} // namespace\n";
+    s << program;
+    return s.str();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 4) {
+        std::cerr << "usage: make_hardcoded GOLDEN MODEL_DIR OUT_DIR\n";
+        return 2;
+    }
+    try {
+        const golden_data golden = read_golden(argv[1]);
+        const model m = fw::load_model(argv[2]);
+        const grader_config config; // the public questions
+        const int n = static_cast<int>(m.poses.size());
+        tables t;
+        for (const auto& [question, reply] : golden.answers) {
+            wire_reader in(question.second);
+            if (question.first == task::compose) {
+                const std::uint32_t count = in.u32();
+                for (std::uint32_t k = 0; k < count; ++k) add_compose(t, m, in.poses(max_bones));
+            } else if (question.first == task::interpolate) {
+                const std::uint32_t count = in.u32();
+                for (std::uint32_t k = 0; k < count; ++k) {
+                    const bone_pose a = in.pose(), b = in.pose();
+                    const float x = in.f32();
+                    t.interpolate.emplace_back(a, b, x, interpolate(a, b, x));
+                }
+            } else if (question.first == task::ease) {
+                const std::uint32_t count = in.u32();
+                for (std::uint32_t k = 0; k < count; ++k) {
+                    const float x = in.f32();
+                    t.ease.emplace_back(x, ease(x));
+                }
+            }
+        }
+        for (const int count : {n, n + 3})
+            for (const float time : rate_times(config, count)) t.choose.emplace_back(time, count, choose_poses(time, count));
+        t.uploads.push_back({stage2_transforms(config), 0});
+        // Each image: the calls the program makes to draw it.
+        for (const float time : config.image_times) {
+            const pose_blend b = choose_poses(time, n);
+            t.choose.emplace_back(time, n, b);
+            const float e = ease(b.t);
+            t.ease.emplace_back(b.t, e);
+            pose local(m.bones.size());
+            for (std::size_t i = 0; i < local.size(); ++i) {
+                local[i] = interpolate(m.poses[b.current][i], m.poses[b.next][i], e);
+                t.interpolate.emplace_back(m.poses[b.current][i], m.poses[b.next][i], e, local[i]);
+            }
+            add_compose(t, m, local);
+        }
+        std::filesystem::create_directories(argv[3]);
+        std::ofstream(std::filesystem::path(argv[3]) / "stages.cpp") << write(t);
+    } catch (const std::exception& e) {
+        std::cerr << "make_hardcoded: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}

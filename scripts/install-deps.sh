@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs; does nothing when they are all present.
 # Runs as root, or through sudo on a student's own machine.
-#   scripts/install-deps.sh            what building, running and grading need
+#   scripts/install-deps.sh            what building, running and grading need, and the developers' tools
+#   scripts/install-deps.sh --student  what building, running and grading need only
 #   scripts/install-deps.sh --slides   and TeX for the slides (about 115 MB to download, 335 MB installed)
+# The student kit (scripts/make-kit.sh) has no tests/ folder: there --student is the default, so the
+# kit's copy of this file installs no developers' tools without a package list of its own.
 set -euo pipefail
 
 packages=(
@@ -13,24 +16,31 @@ packages=(
   libopenimageio-dev openimageio-tools  # PNG files and image comparison; oiiotool/idiff for looking
   nlohmann-json3-dev    # the grader's config and reports
   libxxhash-dev         # the grader's cache names: a fast hash of the runner and the model
-  libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth            # the window test runs under a virtual X server
+  xvfb xauth            # a virtual X server: the window without a display, and the window test
   bubblewrap            # the grader confines student code with it
+)
+# The developers' tools: the tests, the benchmarks and the fuzzers, none of which is in the kit.
+developer_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils         # xmllint: the tests check the JUnit report is well-formed XML
   clang-14 libclang-rt-14-dev  # the fuzz preset: clang++-14 and its libFuzzer and sanitizer runtimes
 )
+student_only=false
+[ -d "$(dirname "$0")/../tests" ] || student_only=true
 
 for arg in "$@"; do
   case "$arg" in
+    --student) student_only=true ;;
     --slides) packages+=(
         texlive-luatex texlive-latex-recommended texlive-pictures  # LuaLaTeX, beamer and fontspec, TikZ and pgfplots
         texlive-lang-cyrillic fonts-dejavu-core  # Russian hyphenation; a font with Cyrillic
         latexmk
         poppler-utils         # pdfinfo, pdfimages: the slides' tests; pdftoppm to look at the pages
       ) ;;
-    *) echo "usage: scripts/install-deps.sh [--slides]" >&2; exit 2 ;;
+    *) echo "usage: scripts/install-deps.sh [--student] [--slides]" >&2; exit 2 ;;
   esac
 done
+"$student_only" || packages+=("${developer_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# Exports the student kit: what a course hands to students, without the solution (issue 11).
+#   scripts/make-kit.sh [--exclude PATTERN]... OUT
+# writes OUT/skinning-kit/ and OUT/skinning-kit.tar.gz (which unpacks to skinning-kit/), replacing
+# both. PATTERN is a glob over paths in the project (`*` crosses folders), e.g.
+# --exclude 'grader/config/instructor*': files the kit must not have beyond those left out below.
+# SKINNING_KIT_BUILD: the project build (with the reference) that writes the golden data and the
+# reference's pictures; default build/default, built with the default preset when it has no grader.
+# README.md, "The student kit", says what is in the kit and what is not.
+set -euo pipefail
+source_dir=$(cd "$(dirname "$0")/.." && pwd)
+started=$SECONDS
+
+usage() {
+  echo "usage: scripts/make-kit.sh [--exclude PATTERN]... OUT" >&2
+  exit 2
+}
+excludes=()
+out=
+while (($#)); do
+  case "$1" in
+  --exclude) (($# >= 2)) || usage; excludes+=("$2"); shift 2 ;;
+  -*) usage ;;
+  *) [ -z "$out" ] || usage; out=$1; shift ;;
+  esac
+done
+[ -n "$out" ] || usage
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+kit=$out/skinning-kit
+archive=$out/skinning-kit.tar.gz
+build=$(realpath -m "${SKINNING_KIT_BUILD:-$source_dir/build/default}")
+git -C "$source_dir" rev-parse --git-dir >/dev/null 2>&1 ||
+  { echo "make-kit: $source_dir is not a git checkout: the kit is made of the files git tracks" >&2; exit 1; }
+
+if [ ! -x "$build/grader/grade" ]; then
+  if [ "$build" = "$source_dir/build/default" ]; then
+    echo "make-kit: building the project (default preset): the golden data come from its reference"
+    (cd "$source_dir" && cmake --preset default >/dev/null && cmake --build --preset default)
+  else
+    echo "make-kit: $build has no grader/grade: build it first, or leave SKINNING_KIT_BUILD unset" >&2
+    exit 1
+  fi
+fi
+reference_program=$build/reference/skinning_reference
+[ -x "$reference_program" ] ||
+  { echo "make-kit: $reference_program not found: the kit's golden data and pictures need the reference" >&2; exit 1; }
+
+rm -rf "$kit" "$archive"
+mkdir -p "$kit"
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+
+# What goes in, from the files git tracks (so nothing built or local slips in). Everything else
+# stays out: reference/, tests/ (mutants, tests that embed the reference), bench/, tools/ (the asset
+# generator), slides/ (its sources build figures from mutants), assets/short_human/ (the instructor's
+# second model), scripts/ but install-deps.sh, .ci/ (the project's own CI).
+# CI templates for students' repositories: none yet. When they exist, add their folder to the case
+# below (e.g. `ci/*`) and name them in student/KIT_README.md.
+left_out() { # PATH: told to leave it out, or the instructor's data for the hidden checks
+  local pattern
+  # Any file named *hidden* but the grader's code: grader/config/hidden.json holds the hidden checks'
+  # inputs and seed; grader/core/hidden_checks.cpp only reads them, and the kit's grader needs it.
+  case "${1,,}" in
+  *.cpp | *.hpp) ;;
+  *hidden*) return 0 ;;
+  esac
+  for pattern in "${excludes[@]}"; do
+    # shellcheck disable=SC2053 # a glob on purpose
+    [[ "$1" == $pattern ]] && return 0
+  done
+  return 1
+}
+: >"$scratch/files"
+while IFS= read -r -d '' path; do
+  case "$path" in
+  student/KIT_README.md) continue ;; # becomes the kit's README.md
+  student/* | shaders/* | framework/* | grader/* | assets/human/* | assets/FORMAT.md) ;;
+  CMakeLists.txt | CMakePresets.json | .clang-format | .gitignore | scripts/install-deps.sh) ;;
+  *) continue ;;
+  esac
+  [ -e "$source_dir/$path" ] || continue # deleted in the working tree, not yet in git
+  if left_out "$path"; then
+    echo "make-kit: left out $path"
+    continue
+  fi
+  printf '%s\0' "$path" >>"$scratch/files"
+done < <(git -C "$source_dir" ls-files -z)
+tar -C "$source_dir" --null -T "$scratch/files" -cf - | tar -C "$kit" -xf -
+cp "$source_dir/student/KIT_README.md" "$kit/README.md"
+# The kit's copy of install-deps.sh installs no developers' tools: it finds no tests/ there.
+
+for language in ru en; do
+  pdf=$build/slides/slides-$language.pdf
+  if [ -f "$pdf" ]; then
+    mkdir -p "$kit/slides"
+    cp "$pdf" "$kit/slides/"
+  fi
+done
+
+# The reference's answers to every public check, which the kit's grader compares with (public mode).
+mkdir -p "$kit/grader/golden"
+if ! (cd "$scratch" && "$build/grader/grade" --write-golden "$kit/grader/golden/public.golden"); then
+  echo "make-kit: $build/grader/grade --write-golden failed (above): no golden data, no kit" >&2
+  exit 1
+fi
+# Pictures of the reference animation, for students to see what they aim for.
+"$reference_program" --render 0,0.5,1,1.5,2.5,3.25,4.5,5.75 --size 512x512 --out "$kit/reference-renders" >/dev/null
+"$reference_program" --render-poses --skeleton --size 512x512 --out "$kit/reference-renders/poses" >/dev/null
+
+if ! bash "$source_dir/tests/kit/check_kit_contents.sh" "$kit" "$source_dir"; then
+  echo "make-kit: $kit holds what a kit must not (above): not packed" >&2
+  exit 1
+fi
+# Owned by root and readable by all inside the archive, whoever made it.
+tar -C "$out" --sort=name --owner=0 --group=0 --numeric-owner --mode=a+rX -czf "$archive.partial" skinning-kit
+mv "$archive.partial" "$archive"
+
+echo "make-kit: $kit ($(du -sb "$kit" | cut -f1) bytes) and $archive ($(stat -c %s "$archive") bytes)" \
+  "in $((SECONDS - started)) s"

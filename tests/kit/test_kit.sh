@@ -1,0 +1,145 @@
+#!/usr/bin/env bash
+# The student kit, end to end: exports it with scripts/make-kit.sh from this build (which already has
+# the reference built, so the export builds nothing), checks that nothing of the solution is inside
+# and that the check can fail, then unpacks the archive elsewhere and does what a student does on a
+# fresh machine: builds from scratch and runs every command of the kit's README and of the handout
+# (tests/handout_commands.sh, the window under Xvfb), grades the untouched skeleton (zero on every
+# check, "not implemented yet") and grades the reference's two files copied in (full marks).
+#   tests/kit/test_kit.sh SOURCE_DIR BUILD_DIR
+# Prints the kit's size and the export time. Its temporary folders are removed when it passed, and
+# kept (their paths printed) when it did not.
+set -euo pipefail
+if [ $# -ne 2 ]; then
+  echo "usage: tests/kit/test_kit.sh SOURCE_DIR BUILD_DIR" >&2
+  exit 2
+fi
+source_dir=$(cd "$1" && pwd)
+build=$(cd "$2" && pwd)
+check=$source_dir/tests/kit/check_kit_contents.sh
+test_started=$SECONDS
+out=$(mktemp -d "${TMPDIR:-/tmp}/skinning-kit-export.XXXXXX")
+unpacked=$(mktemp -d "${TMPDIR:-/tmp}/skinning-kit-student.XXXXXX")
+trap 'echo "test_kit: failed; left for a look: $out $unpacked"' EXIT
+fail() {
+  echo "test_kit: $*"
+  exit 1
+}
+
+echo "== export: scripts/make-kit.sh $out"
+started=$(date +%s%N)
+SKINNING_KIT_BUILD=$build bash "$source_dir/scripts/make-kit.sh" "$out" >"$out/make-kit.log" 2>&1 ||
+  { cat "$out/make-kit.log"; fail "scripts/make-kit.sh failed"; }
+export_ms=$((($(date +%s%N) - started) / 1000000))
+cat "$out/make-kit.log"
+! grep -q "building the project" "$out/make-kit.log" || fail "the export rebuilt the project instead of using $build"
+kit=$out/skinning-kit
+archive=$out/skinning-kit.tar.gz
+
+echo "== contents"
+bash "$check" "$kit" "$source_dir"
+for path in README.md CMakeLists.txt CMakePresets.json .clang-format .gitignore scripts/install-deps.sh \
+  student/stages.cpp student/README.md student/README.ru.md shaders/skinning.vert framework/stages.hpp \
+  framework/app/main.cpp assets/FORMAT.md assets/human/mesh.bin grader/main.cpp grader/config/default.json \
+  grader/golden/public.golden reference-renders/t_0.500.png reference-renders/poses/pose_5.png; do
+  [ -s "$kit/$path" ] || fail "the kit has no $path"
+done
+for path in reference tests bench tools slides/slides.tex assets/short_human scripts/main.sh scripts/test.sh \
+  student/KIT_README.md .ci .git; do
+  [ ! -e "$kit/$path" ] || fail "the kit must not have $path"
+done
+cmp -s "$kit/README.md" "$source_dir/student/KIT_README.md" || fail "the kit's README.md is not student/KIT_README.md"
+diff <(cd "$out" && find skinning-kit | sort) <(tar -tzf "$archive" | sed 's,/$,,' | sort) >/dev/null ||
+  fail "$archive does not hold what $kit holds"
+
+echo "== the check fails where it must"
+contaminated=$out/contaminated
+expect_violation() { # WHAT PATTERN: the check on $contaminated must fail, with a line matching PATTERN
+  local log=$out/check-contaminated.log
+  if bash "$check" "$contaminated" "$source_dir" >"$log" 2>&1; then
+    cat "$log"
+    fail "check_kit_contents.sh passed a kit with $1"
+  fi
+  grep -q -e "$2" "$log" || { cat "$log"; fail "check_kit_contents.sh did not name $1 ($2)"; }
+  echo "   caught: $1"
+  rm -rf "$contaminated"
+}
+# Three lines of the solution (choose_poses) pasted into the skeleton, indented otherwise.
+cp -a "$kit" "$contaminated"
+grep -A4 'std::floor(time)' "$source_dir/reference/stages.cpp" | sed 's/^ */\t/' >>"$contaminated/student/stages.cpp"
+expect_violation "3 lines of reference/stages.cpp" "^check_kit_contents: student/stages.cpp:[0-9]*: 3 lines of"
+# The reference's shader body, in a file of its own.
+cp -a "$kit" "$contaminated"
+grep -A3 'vec3 skinned_position' "$source_dir/reference/skinning.vert" >"$contaminated/shaders/solution.glsl"
+expect_violation "3 lines of reference/skinning.vert" "^check_kit_contents: shaders/solution.glsl:1: 3 lines of"
+# Compiled code under a harmless name: the reference's libstages.so when this build has it.
+cp -a "$kit" "$contaminated"
+elf=$build/grader/reference/libstages.so
+[ -f "$elf" ] || elf=$(command -v true)
+cp "$elf" "$contaminated/assets/human/extra.bin"
+expect_violation "an ELF file" "^check_kit_contents: assets/human/extra.bin: an ELF file"
+# Files of the build or of the instructor: names and strings.
+cp -a "$kit" "$contaminated"
+cp "$build/compile_commands.json" "$contaminated/grader/"
+expect_violation "the build's compile_commands.json" "^check_kit_contents: grader/compile_commands.json:[0-9]*:reference_stages"
+cp -a "$kit" "$contaminated"
+echo '{"seed": 7}' >"$contaminated/grader/config/hidden.json"
+mkdir "$contaminated/tests"
+expect_violation "a hidden config" "^check_kit_contents: grader/config/hidden.json: named like"
+
+echo "== unpack into $unpacked, build and run the commands a student is given"
+tar -C "$unpacked" -xzf "$archive"
+# The grader, when run as root, starts its children as other users: they must reach the kit.
+chmod a+rx "$unpacked"
+student_kit=$unpacked/skinning-kit
+bash "$source_dir/tests/handout_commands.sh" "$student_kit" "$unpacked/logs"
+
+# Reads a report.json: prints one line per check that is not as expected ("skeleton": 0 points and
+# "not implemented yet"; "full": full marks and "pass"), or "no checks".
+unexpected_checks() {
+  if command -v jq >/dev/null; then
+    jq -r --arg expected "$2" '
+      if (.checks | length) == 0 then "no checks" else .checks[] |
+        select(if $expected == "skeleton"
+               then .points != 0 or .verdict != "not implemented" or (.diagnosis | startswith("not implemented yet") | not)
+               else .points != .max_points or .verdict != "pass" end) |
+        "\(.id): \(.points)/\(.max_points) \(.verdict): \(.diagnosis)" end' "$1"
+  else
+    python3 - "$1" "$2" <<'EOF'
+import json, sys
+report = json.load(open(sys.argv[1]))
+if not report["checks"]:
+    print("no checks")
+for c in report["checks"]:
+    if sys.argv[2] == "skeleton":
+        wrong = c["points"] != 0 or c["verdict"] != "not implemented" or not c["diagnosis"].startswith("not implemented yet")
+    else:
+        wrong = c["points"] != c["max_points"] or c["verdict"] != "pass"
+    if wrong:
+        print(f'{c["id"]}: {c["points"]}/{c["max_points"]} {c["verdict"]}: {c["diagnosis"]}')
+EOF
+  fi
+}
+grade() { # OUT EXPECTED_STATUS EXPECTED
+  local status=0
+  (cd "$student_kit" && build/default/grader/grade --no-colour --out "$1") >"$1.log" 2>&1 || status=$?
+  if [ "$status" -ne "$2" ] || [ ! -f "$1/report.json" ]; then
+    cat "$1.log"
+    fail "grade --out $1 exited with $status, not $2"
+  fi
+  local wrong
+  wrong=$(unexpected_checks "$1/report.json" "$3")
+  [ -z "$wrong" ] || { cat "$1.log"; fail "$1/report.json, not as expected ($3):"$'\n'"$wrong"; }
+}
+echo "== grade the untouched skeleton: 0 points and \"not implemented yet\" on every check"
+grade "$unpacked/grade-skeleton" 1 skeleton
+echo "== grade the reference's two files copied into the kit: full marks"
+cp "$source_dir/reference/stages.cpp" "$student_kit/student/stages.cpp"
+cp "$source_dir/reference/skinning.vert" "$student_kit/shaders/skinning.vert"
+grade "$unpacked/grade-reference" 0 full
+
+echo "test_kit: the kit: $(du -sb "$kit" | cut -f1) bytes in $(find "$kit" -type f | wc -l) files," \
+  "$(stat -c %s "$archive") bytes packed; exported in $((export_ms / 1000)).$((export_ms % 1000 / 100)) s"
+echo "test_kit: top level: $(cd "$kit" && ls -A | tr '\n' ' ')"
+trap - EXIT
+rm -rf "$out" "$unpacked"
+echo "test_kit: passed in $((SECONDS - test_started)) s"

@@ -13,6 +13,13 @@ option(SKINNING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKINNING_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKINNING_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKINNING_FUZZ "Build the libFuzzer targets of tests/fuzz and their short runs as tests (clang)" OFF)
+# For a machine without OSMesa or OpenImageIO: GLM, GLFW and the OpenGL headers are enough, and the
+# student still sees their stages in the window. Everything that renders headless or reads and
+# compares images (the grader, the reference, tests, benchmarks, slides) is left out.
+option(SKINNING_WINDOW_ONLY "Build only the window program skinning_student, without the headless libraries" OFF)
+if(SKINNING_WINDOW_ONLY AND SKINNING_FUZZ)
+  message(FATAL_ERROR "SKINNING_WINDOW_ONLY builds no fuzzers: configure without it (the fuzz preset)")
+endif()
 # The slides and the student handout are checked in the plain build only: sanitizers add nothing there.
 include(CMakeDependentOption)
 cmake_dependent_option(SKINNING_BUILD_SLIDES "The slides' figures and PDFs (target slides) and their tests" ON
@@ -45,12 +52,14 @@ endif()
 
 find_package(glm CONFIG REQUIRED)
 find_package(glfw3 CONFIG REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# pkg-config rather than OpenImageIO's CMake config: Debian's config names OpenCV headers and
-# command-line tools that the library itself does not need.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+if(NOT SKINNING_WINDOW_ONLY)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  # pkg-config rather than OpenImageIO's CMake config: Debian's config names OpenCV headers and
+  # command-line tools that the library itself does not need.
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+endif()
 
 # Where the programs find shaders and assets when no flag says otherwise: the source tree, so that a
 # student's edit to a shader shows at the next run without a rebuild.
@@ -67,6 +76,9 @@ endif()
 
 add_subdirectory(framework)
 add_subdirectory(student)
+if(SKINNING_WINDOW_ONLY)
+  return() # all the rest needs the headless libraries
+endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/reference/CMakeLists.txt)
   add_subdirectory(reference)
 endif()

@@ -15,23 +15,30 @@ target_link_libraries(skinning_core PUBLIC glm::glm)
 add_library(skinning_gl STATIC
   gl/gl.cpp
   gl/gpu_mesh.cpp
-  gl/headless_context.cpp
-  gl/image_file.cpp
   gl/render_target.cpp
   gl/shader.cpp
   gl/vertex_capture.cpp
   app/animation.cpp
   app/camera.cpp
-  app/headless_run.cpp
   app/options.cpp
   app/scene_renderer.cpp
   app/skeleton_lines.cpp
   app/window_run.cpp
 )
 target_include_directories(skinning_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# OSMesa's headers only: the library is opened at run time (gl/headless_context.cpp).
-target_include_directories(skinning_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(skinning_gl PUBLIC skinning_core glfw PkgConfig::OIIO ${CMAKE_DL_LIBS})
+target_link_libraries(skinning_gl PUBLIC skinning_core glfw)
+if(SKINNING_WINDOW_ONLY)
+  # No OSMesa and no OpenImageIO: app/window_only.cpp stands in for the headless run and the image
+  # files, and the command line refuses the flags that need them (app/options.cpp).
+  target_sources(skinning_gl PRIVATE app/window_only.cpp)
+  target_compile_definitions(skinning_gl PRIVATE SKINNING_HEADLESS=0)
+else()
+  target_sources(skinning_gl PRIVATE gl/headless_context.cpp gl/image_file.cpp app/headless_run.cpp)
+  target_compile_definitions(skinning_gl PRIVATE SKINNING_HEADLESS=1)
+  # OSMesa's headers only: the library is opened at run time (gl/headless_context.cpp), hence dl.
+  target_include_directories(skinning_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(skinning_gl PUBLIC PkgConfig::OIIO ${CMAKE_DL_LIBS})
+endif()
 
 # One program per implementation of the stages: `stages` is an OBJECT library with stages.cpp,
 # `vertex_shader` the default skinning shader, relative to the source root.

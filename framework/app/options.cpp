@@ -45,6 +45,16 @@ void parse_size(const std::string& text, app_options& options) {
     options.height = parse_int(text.substr(x + 1), "--size", 16, 8192);
 }
 
+// A build configured with SKINNING_WINDOW_ONLY has neither OSMesa nor OpenImageIO
+// (framework/CMakeLists.txt): the flags that write images are refused before anything opens,
+// rather than after the window has run.
+void need_image_files(const std::string& flag) {
+    if (!SKINNING_HEADLESS)
+        throw usage_error("this build has no headless rendering and writes no images (configured with "
+                          "SKINNING_WINDOW_ONLY); build without it to use " +
+                          flag);
+}
+
 } // namespace
 
 app_options parse_options(const std::vector<std::string>& args) {
@@ -58,11 +68,13 @@ app_options parse_options(const std::vector<std::string>& args) {
         };
         if (flag == "--help" || flag == "-h")
             options.help = true;
-        else if (flag == "--render")
+        else if (flag == "--render") {
+            need_image_files(flag);
             options.render_times = parse_times(value(), flag);
-        else if (flag == "--render-poses")
+        } else if (flag == "--render-poses") {
+            need_image_files(flag);
             options.render_poses = true;
-        else if (flag == "--size")
+        } else if (flag == "--size")
             parse_size(value(), options);
         else if (flag == "--out")
             options.out_dir = value();
@@ -71,9 +83,10 @@ app_options parse_options(const std::vector<std::string>& args) {
                 parse_int(value(), flag, 0, 1000); // the model's count is checked once it is loaded
         else if (flag == "--frames")
             options.frames = parse_int(value(), flag, 1, 1000000);
-        else if (flag == "--screenshot")
+        else if (flag == "--screenshot") {
+            need_image_files(flag);
             options.screenshot = value();
-        else if (flag == "--skeleton")
+        } else if (flag == "--skeleton")
             options.skeleton = true;
         else if (flag == "--wireframe")
             options.wireframe = true;
@@ -91,6 +104,20 @@ app_options parse_options(const std::vector<std::string>& args) {
 }
 
 std::string usage(const std::string& program) {
+    // Only what this build can do is offered (need_image_files).
+    const std::string headless =
+        SKINNING_HEADLESS
+            ? R"(Headless (OSMesa, no display needed):
+  --render T1,T2,...   render these times to PNG files (time 1.5 = halfway from poses[1] to poses[2])
+  --render-poses       render each of the model's static poses (stage 1 only) to PNG files
+  --size WxH           image size (default 512x512)
+  --out DIR            output folder (default renders)
+)"
+            : R"(Headless rendering (--render, --render-poses) and --screenshot: not in this build, which
+was configured with SKINNING_WINDOW_ONLY (no OSMesa, no OpenImageIO).
+)";
+    const std::string screenshot =
+        SKINNING_HEADLESS ? "  --screenshot FILE    save the last frame to FILE (PNG)\n" : "";
     return "usage: " + program + R"( [options]
 
 With no options: open a window and play the animation.
@@ -98,16 +125,12 @@ Window keys: mouse drag or arrow keys orbit, scroll or +/- zoom, space pause, , 
 1-9 show static pose poses[0]..poses[8] (as many as the model has), 0 back to the animation,
 S skeleton, W wireframe, Esc quit.
 
-Headless (OSMesa, no display needed):
-  --render T1,T2,...   render these times to PNG files (time 1.5 = halfway from poses[1] to poses[2])
-  --render-poses       render each of the model's static poses (stage 1 only) to PNG files
-  --size WxH           image size (default 512x512)
-  --out DIR            output folder (default renders)
-Window:
+)" + headless +
+           R"(Window:
   --pose K             start on static pose poses[K] (0 to the model's last pose)
   --frames N           render N frames, then exit
-  --screenshot FILE    save the last frame to FILE (PNG)
-Both:
+)" + screenshot +
+           R"(Both:
   --skeleton           draw the skeleton over the mesh
   --wireframe          draw the mesh as wireframe
   --assets DIR         the model's folder (default: the project's assets/human): skeleton.bin or

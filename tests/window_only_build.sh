@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Builds the window program the way a student without OSMesa or OpenImageIO would (the preset
+# window-only, SKINNING_WINDOW_ONLY), from scratch, and checks that the result needs none of the
+# headless libraries and still does its job.
+#   tests/window_only_build.sh SOURCE_DIR WORK_DIR
+# - configure finds no pkg-config module (PKG_CONFIG_LIBDIR is an empty folder): it must not ask
+#   for osmesa, OpenImageIO or libxxhash, and the cache must hold nothing of them, of pkg-config,
+#   GoogleTest, Google Benchmark or nlohmann-json;
+# - only skinning_student is built; no compile read a header of OSMesa, OpenImageIO, xxhash or
+#   nlohmann-json (ninja's record of each object's headers), and it links none of them;
+# - it runs 5 frames under xvfb-run, and refuses --render, --render-poses and --screenshot with
+#   exit code 2 and a message naming SKINNING_WINDOW_ONLY; --help does not offer them.
+# WORK_DIR is emptied first and removed when everything passed.
+set -euo pipefail
+source_dir=$(cd "$1" && pwd)
+work=$2
+
+rm -rf "$work"
+mkdir -p "$work/no-pkg-config"
+build=$work/build
+fail() {
+  echo "window_only_build: $*"
+  exit 1
+}
+
+echo "== configure and build (preset window-only, in $build)"
+start=$SECONDS
+PKG_CONFIG_LIBDIR=$work/no-pkg-config cmake -S "$source_dir" --preset window-only -B "$build" \
+  >"$work/configure.log" 2>&1 || { tail -n 40 "$work/configure.log"; fail "configure failed"; }
+cmake --build "$build" >"$work/build.log" 2>&1 || { tail -n 40 "$work/build.log"; fail "build failed"; }
+echo "   $((SECONDS - start)) s"
+
+program=$build/student/skinning_student
+[ -x "$program" ] || fail "no $program"
+if grep -E '^(OIIO|OSMESA|XXHASH|PKG_CONFIG|GTest|benchmark|nlohmann_json)[_A-Za-z]*:' "$build/CMakeCache.txt"; then
+  fail "the cache above names a library the window program must not need"
+fi
+others=$(find "$build" -path "$build/CMakeFiles" -prune -o -type f -executable ! -path "$program" -print)
+[ -z "$others" ] || fail "built more than the window program: $others"
+# The headers each compile read, as the compiler reported them: proof that the build would go
+# through with those packages not installed, which this machine cannot show by removing them.
+headers=$(ninja -C "$build" -t deps | grep -iE 'OpenImageIO|osmesa|xxhash|nlohmann' | sort -u || true)
+[ -z "$headers" ] || { head -n 10 <<<"$headers"; fail "compiles read headers of those packages (above, up to 10)"; }
+if ldd "$program" | grep -iE 'OpenImageIO|OSMesa|xxhash'; then
+  fail "skinning_student links the library above"
+fi
+# OSMesa is opened at run time, so ldd cannot show it: its name must not be in the program either.
+if grep -q libOSMesa "$program"; then fail "skinning_student still holds the headless context (libOSMesa)"; fi
+
+echo "== the window, 5 frames under xvfb-run"
+cd "$work"
+xvfb-run -a -s '-screen 0 1280x1024x24' "$program" --frames 5 >"$work/window.log" 2>&1 ||
+  { cat "$work/window.log"; fail "the window program failed"; }
+grep -q "rendered 5 frames" "$work/window.log" || { cat "$work/window.log"; fail "no 'rendered 5 frames'"; }
+
+echo "== what this build cannot do is refused"
+for flags in "--render 0" "--render-poses" "--screenshot $work/shot.png --frames 1"; do
+  status=0
+  # shellcheck disable=SC2086 # the flags are meant to split
+  "$program" $flags >"$work/refused.log" 2>&1 || status=$?
+  [ "$status" -eq 2 ] || { cat "$work/refused.log"; fail "'$flags' exited with $status, not 2"; }
+  grep -q "^skinning_student: this build has no headless rendering.*SKINNING_WINDOW_ONLY" "$work/refused.log" ||
+    { cat "$work/refused.log"; fail "'$flags': no message naming SKINNING_WINDOW_ONLY"; }
+done
+[ ! -e "$work/shot.png" ] || fail "--screenshot wrote a file"
+"$program" --help >"$work/help.log"
+if grep -E '^ +--(render|screenshot)' "$work/help.log"; then fail "--help offers the flag above"; fi
+
+echo "the window-only build needs no headless library and runs"
+rm -rf "$work"

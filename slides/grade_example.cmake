@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${GRADE}" "${SUBMISSION}" --out "${OUT}" --no-colour
+execute_process(COMMAND "${GRADE}" "${SUBMISSION}" --no-hidden --out "${OUT}" --no-colour
   OUTPUT_FILE "${CONSOLE}" ERROR_VARIABLE errors RESULT_VARIABLE status)
 if(NOT status EQUAL 1)
   file(READ "${CONSOLE}" console)

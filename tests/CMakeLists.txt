@@ -68,7 +68,8 @@ skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json DEFINITIONS GR
 skinning_test(test_child_process LIBS grader_core)
 skinning_test(test_shader_cache LIBS grader_core)
 skinning_test(test_sandbox LIBS grader_core DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
-skinning_test(test_grader_cli LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
+skinning_test(test_grader_cli LIBS nlohmann_json::nlohmann_json FIXTURES golden
+  DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" GOLDEN_FILE="${CMAKE_BINARY_DIR}/golden/public.golden")
 # Serial: they kill, stop and impersonate the image service that the other tests' gradings use.
 skinning_test(test_image_service SERIAL LIBS grader_core
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" IMAGE_SERVICE_PROGRAM="$<TARGET_FILE:grader_image_service>")

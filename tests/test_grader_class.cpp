@@ -31,7 +31,7 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
     std::ofstream(class_dir / "dave/notes.txt") << "forgot to hand in\n";
 
     const auto r =
-        test_support::run_program(quoted(GRADE_PROGRAM) + " --class " + quoted(class_dir.string()) +
+        test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --class " + quoted(class_dir.string()) +
                                   " --out " + quoted((dir / "out").string()));
     EXPECT_EQ(r.exit_code, 1) << r.output; // some did not pass: not a failure of the grader
     const std::string csv = read_file(dir / "out/class.csv");

@@ -68,7 +68,8 @@ struct launch {
 
 // The grader started with `arguments`, stdout and stderr into files of `dir`.
 pid_t start_grader(const std::vector<std::string>& arguments, const fs::path& dir, const launch& how = {}) {
-    std::vector<std::string> argv{GRADE_PROGRAM};
+    // The hidden checks (tested in test_grader_mutants) would only triple each grading's time here.
+    std::vector<std::string> argv{GRADE_PROGRAM, "--no-hidden"};
     argv.insert(argv.end(), arguments.begin(), arguments.end());
     const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
     const pid_t pid = fork();
@@ -263,6 +264,26 @@ TEST_F(GraderMisuse, ModelThatIsBroken) {
     fs::remove(model / "pose_0.bin");
     expect_refused({"--class", dir_.string(), "--model", model.string()}, cannot_run,
                    {"--model " + model.string() + ": no poses: pose_0.bin not found"});
+}
+
+// Public mode: golden data that is not there, damaged, or made for other questions.
+TEST_F(GraderMisuse, GoldenDataThatCannotServe) {
+    const fs::path missing = dir_ / "missing.golden";
+    expect_refused({folder_.string(), "--golden", missing.string()}, cannot_run,
+                   {missing.string() + ": golden data not found"});
+    std::string bytes = read_file(GOLDEN_FILE);
+    bytes[bytes.size() / 3] ^= 0x20;
+    const fs::path damaged = write_file(dir_ / "damaged.golden", bytes);
+    expect_refused({folder_.string(), "--golden", damaged.string()}, cannot_run,
+                   {damaged.string() + ": the checksum does not match"});
+    const fs::path config = write_file(dir_ / "other-times.json", R"({"times": [0.5, 1.5]})");
+    expect_refused({folder_.string(), "--public", "--config", config.string()}, cannot_run,
+                   {"made with times = ", "but the config asks [0.5,1.5]"});
+    const fs::path hidden = write_file(dir_ / "hidden.json", R"({"hidden": {"enabled": true}})");
+    expect_refused({folder_.string(), "--config", hidden.string()}, cannot_run,
+                   {"hidden: enabled needs times and image_times"});
+    expect_refused({folder_.string(), "--write-golden", (dir_ / "g").string()}, bad_usage,
+                   {"--write-golden grades the reference itself"});
 }
 
 TEST_F(GraderMisuse, OutThatIsAFile) {

@@ -55,6 +55,33 @@ TEST(GraderConfig, OverridesOnlyWhatItNames) {
     EXPECT_EQ(c.seed, 7u);
 }
 
+// The instructor's hidden checks: none built in (the student kit must not hold their inputs), all
+// in grader/config/hidden.json, which a config file then changes key by key.
+TEST(GraderConfig, HiddenChecksComeFromTheirOwnFile) {
+    EXPECT_FALSE(grader::grader_config{}.hidden.enabled);
+    EXPECT_TRUE(grader::grader_config{}.hidden.times.empty());
+    const grader::grader_config hidden =
+        grader::load_config(fs::path(SKINNING_SOURCE_DIR) / "grader/config/hidden.json");
+    EXPECT_TRUE(hidden.hidden.enabled);
+    EXPECT_FALSE(hidden.hidden.times.empty());
+    EXPECT_FALSE(hidden.hidden.image_times.empty());
+    EXPECT_NE(hidden.hidden.seed, grader::grader_config{}.seed);
+    ASSERT_EQ(hidden.hidden.models.size(), 1u);
+    EXPECT_EQ(hidden.hidden.models[0], "assets/short_human");
+    // The public settings are the defaults'.
+    EXPECT_EQ(hidden.times, grader::grader_config{}.times);
+    const auto over = grader::load_config(write_config("over-hidden", R"({"hidden": {"seed": 5, "details": false}})"),
+                                          hidden);
+    EXPECT_EQ(over.hidden.seed, 5u);
+    EXPECT_FALSE(over.hidden.details);
+    EXPECT_EQ(over.hidden.times, hidden.hidden.times);
+    EXPECT_NE(error_of(R"({"hidden": {"seeds": 1}})").find("hidden: unknown key 'seeds'"), std::string::npos);
+    EXPECT_NE(error_of(R"({"hidden": {"models": [""]}})").find("hidden.models[0]: expected a folder name"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"hidden": {"enabled": true}})").find("hidden: enabled needs times and image_times"),
+              std::string::npos);
+}
+
 TEST(GraderConfig, NamesAnUnknownKey) {
     EXPECT_NE(error_of(R"({"tolerances": {"bone_matrx": 1}})").find("tolerances: unknown key 'bone_matrx'"),
               std::string::npos);

@@ -386,6 +386,7 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
         std::ofstream(folder / file, std::ios::binary) << text;
     }
     const graded g = grade(folder, dir);
+    if (!public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);
         if (c.value("stage", "") == id) {
@@ -441,8 +442,10 @@ void expect_identical_reports(const fs::path& folder, const fs::path& dir, int r
     std::map<std::string, std::string> first;
     for (int run = 0; run < runs; ++run) {
         const fs::path reports = dir / ("report-" + std::to_string(run));
-        const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
-                                                 " --no-colour --out " + quoted(reports.string()));
+        // With the hidden checks, but under the sanitizers (13 s a grading there).
+        const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + (SANITIZED_BUILD ? " --no-hidden " : " ") +
+                                                 quoted(folder.string()) + " --no-colour --out " +
+                                                 quoted(reports.string()));
         ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
         const auto files = files_under(reports);
         if (run == 0) {
@@ -491,7 +494,7 @@ TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
     fs::permissions(dir / "bin/bwrap", fs::perms(0755));
     const fs::path folder = make_submission(find("correct", "reference_as_is"), dir);
     const auto r = test_support::run_program("PATH=" + quoted((dir / "bin").string()) + ":\"$PATH\" " +
-                                             quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                             quoted(GRADE_PROGRAM) + " --no-hidden " + quoted(folder.string()) +
                                              " --no-colour --out " + quoted((dir / "report").string()));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const std::string said =
@@ -548,5 +551,46 @@ TEST(HardCoded, PassesThePublicChecksAndFailsTheHiddenOnes) {
     EXPECT_EQ(report["checks"].size(), 12u) << r.output;
     if (!HasFailure()) fs::remove_all(dir);
 }
+
+// The kit's golden frames and vertices come from the Mesa of whoever made the kit; a student's
+// machine may run another. Mesa's other software renderer, softpipe (another rasteriser, shaders
+// interpreted instead of compiled by LLVM), differs from llvmpipe in some 4 % of the pixels, all at
+// edges: the public grading of correct submissions (the reference, another easing, another rate:
+// the students' frames drawn three ways) and of mistakes that show in the pictures must not
+// change. A mistake whose frames differ by about the threshold (no_easing: 0.21 % of the pixels at
+// time 0.3, where 0.2 % may) can fall either side on another renderer, as on another Mesa.
+class AnotherRenderer : public testing::TestWithParam<std::string> {};
+
+TEST_P(AnotherRenderer, GradesAsLlvmpipeDoes) {
+    if (public_mode_left_out()) GTEST_SKIP() << "the plain build compares the renderers";
+    const bool correct = GetParam() == "reference_as_is" || GetParam().rfind("easing_", 0) == 0 ||
+                         GetParam().find("per_second") != std::string::npos;
+    const json& c = correct ? find("correct", GetParam()) : find("mutants", GetParam());
+    const fs::path dir = fresh_dir("softpipe-" + GetParam());
+    const fs::path folder = make_submission(c, dir);
+    const graded llvmpipe = grade(folder, dir, nullptr, "", "--public");
+    fs::rename(dir / "report-public", dir / "report-llvmpipe");
+    const std::string command = "GALLIUM_DRIVER=softpipe " + quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
+                                " --public --no-colour --out " + quoted((dir / "report-softpipe").string());
+    const auto r = test_support::run_program(command);
+    EXPECT_EQ(r.exit_code, llvmpipe.exit_code) << r.output;
+    const json other = json::parse(read_file(dir / "report-softpipe/report.json"));
+    // Drawn by the other renderer indeed: its pictures are not llvmpipe's.
+    EXPECT_NE(read_file(dir / "report-softpipe/images/student_t_0.300.png"),
+              read_file(dir / "report-llvmpipe/images/student_t_0.300.png"));
+    ASSERT_EQ(other["checks"].size(), llvmpipe.report["checks"].size());
+    for (std::size_t i = 0; i < other["checks"].size(); ++i) {
+        const json &a = llvmpipe.report["checks"][i], &b = other["checks"][i];
+        EXPECT_EQ(a["points"], b["points"]) << a["id"] << "\n" << r.output;
+        EXPECT_EQ(a["verdict"], b["verdict"]) << a["id"];
+        EXPECT_EQ(a["diagnosis"], b["diagnosis"]) << a["id"];
+    }
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, AnotherRenderer,
+                         testing::Values("reference_as_is", "easing_sine", "two_poses_per_second",
+                                         "translation_on_normals", "lerp_not_normalised"),
+                         case_name);
 
 } // namespace

@@ -68,7 +68,7 @@ struct grading {
     // GRADER_TIMING says how the images were compared.
     test_support::program_result run(const std::string& out, const std::string& environment = "") const {
         return test_support::run_program("env GRADER_TIMING=1 " + environment + " " + quoted(GRADE_PROGRAM) +
-                                         " " + quoted((dir / "submission").string()) + " --out " +
+                                         " --no-hidden " + quoted((dir / "submission").string()) + " --out " +
                                          quoted((dir / out).string()) + " --no-colour");
     }
 };

@@ -184,8 +184,10 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
 
     std::vector<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.push_back(key);
-    EXPECT_THAT(keys, ElementsAre("schema", "submission", "model", "points", "max_points", "passed", "checks",
-                                  "ignored_files", "protections"));
+    EXPECT_THAT(keys, ElementsAre("schema", "submission", "mode", "model", "points", "max_points", "passed",
+                                  "checks", "hidden", "ignored_files", "protections"));
+    EXPECT_EQ(j["mode"], "reference");
+    EXPECT_TRUE(j["hidden"].is_null());
     EXPECT_EQ(j["schema"], "skinning-grader-report/1");
     EXPECT_EQ(j["submission"], "submissions/ivan <ivanov>");
     EXPECT_TRUE(j["points"].is_number_integer());
@@ -201,7 +203,9 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     std::vector<std::string> check_keys;
     for (const auto& [key, value] : c.items()) check_keys.push_back(key);
     EXPECT_THAT(check_keys,
-                ElementsAre("id", "title", "points", "max_points", "verdict", "diagnosis", "details", "notes"));
+                ElementsAre("id", "title", "points", "max_points", "verdict", "diagnosis", "details", "notes",
+                            "visibility"));
+    EXPECT_EQ(c["visibility"], "public");
     EXPECT_EQ(c["id"], "stage2");
     EXPECT_EQ(c["title"], "Stage 2. Uniforms");
     EXPECT_TRUE(c["points"].is_number_float());
@@ -541,6 +545,45 @@ TEST(Reports, SameReportGivesSameBytes) {
     EXPECT_EQ(grader::to_markdown(r), grader::to_markdown(sample_report()));
     EXPECT_EQ(console_text(r, true), console_text(sample_report(), true));
     EXPECT_EQ(console_text(r, false), console_text(sample_report(), false));
+}
+
+// Hidden checks: marked in report.json with what they asked; in the console and report.md after
+// their own heading, and without their details when the config says so (report.json keeps them).
+TEST(Reports, HiddenChecksAreMarkedAndTheirDetailsCanBeLeftOut) {
+    grade_report r = sample_report();
+    check_result hidden = r.checks[1];
+    hidden.id += ".hidden";
+    hidden.title += " (hidden)";
+    hidden.hidden = true;
+    hidden.details = {"secret detail: bone 7 at time 57.05"};
+    r.checks.push_back(hidden);
+    r.hidden.graded = true;
+    r.hidden.seed = 7207;
+    r.hidden.random_poses = 6;
+    r.hidden.times = {0.15f, 57.05f};
+    r.hidden.image_times = {0.7f};
+    r.hidden.models = {"assets/short_human"};
+
+    const auto j = nlohmann::json::parse(grader::to_json(r));
+    EXPECT_EQ(j["checks"].back()["visibility"], "hidden");
+    EXPECT_EQ(j["hidden"]["seed"], 7207);
+    EXPECT_EQ(j["hidden"]["models"], nlohmann::json::array({"assets/short_human"}));
+
+    std::ostringstream shown;
+    grader::write_console(shown, r, false);
+    EXPECT_NE(shown.str().find("Hidden checks (seed 7207, 6 random poses, 2 set times, 1 image time; also on "
+                               "assets/short_human):"),
+              std::string::npos)
+        << shown.str();
+    EXPECT_NE(shown.str().find("secret detail"), std::string::npos);
+    EXPECT_NE(grader::to_markdown(r).find("secret detail"), std::string::npos);
+
+    r.hidden.details = false;
+    std::ostringstream without;
+    grader::write_console(without, r, false);
+    EXPECT_EQ(without.str().find("secret detail"), std::string::npos) << without.str();
+    EXPECT_EQ(grader::to_markdown(r).find("secret detail"), std::string::npos);
+    EXPECT_NE(grader::to_json(r).find("secret detail"), std::string::npos);
 }
 
 } // namespace

@@ -49,7 +49,7 @@ TEST(Sandbox, GradingLeavesTheTemporaryFolderToItsOwner) {
         fs::copy_file(source_dir / "reference" / file, shared.path / "submission" / file);
     const auto r = test_support::run_program(
         "TMPDIR=" + test_support::quoted(shared.path.string()) + " " + test_support::quoted(GRADE_PROGRAM) +
-        " " + test_support::quoted((shared.path / "submission").string()) + " --out " +
+        " --no-hidden " + test_support::quoted((shared.path / "submission").string()) + " --out " +
         test_support::quoted((shared.path / "report").string()));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(r.output.find("cannot start"), std::string::npos) << r.output;

@@ -23,6 +23,8 @@ grade_report grade_or_zero(grade_request request, const fs::path& folder) {
         missing.outcome = verdict::error;
         missing.diagnosis = e.what();
         for (const auto& [id, points] : request.config.points) missing.max_points += points;
+        if (request.config.hidden.enabled && !request.golden)
+            for (const auto& [id, points] : request.config.hidden.points) missing.max_points += points;
         none.checks.push_back(missing);
         return none;
     }
@@ -60,7 +62,9 @@ std::vector<fs::path> class_folders(const fs::path& class_dir) {
 
 bool grade_class(grade_request request, const std::vector<fs::path>& folders, const fs::path& out,
                  std::ostream& progress) {
-    const std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
+    std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
+    if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too
+        for (std::size_t i = 0, n = ids.size(); i < n; ++i) ids.push_back(ids[i] + ".hidden");
     std::string csv = "student,points,max_points", md = "# Class results\n\n| student | points |",
                 rule = "|---|---|";
     for (const auto& id : ids) csv += "," + id, md += " " + id + " |", rule += "---|";

@@ -46,9 +46,11 @@ bool grade_report::all_passed() const {
 namespace grader {
 
 std::string hidden_summary::text() const {
-    std::string t = "seed " + std::to_string(seed) + ", " + std::to_string(random_poses) + " random poses, " +
-                    std::to_string(times.size()) + " set times, " + std::to_string(image_times.size()) +
-                    " image times";
+    auto count = [](std::size_t n, const std::string& what) {
+        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    std::string t = "seed " + std::to_string(seed) + ", " + count(static_cast<std::size_t>(random_poses), "random pose") +
+                    ", " + count(times.size(), "set time") + ", " + count(image_times.size(), "image time");
     for (std::size_t k = 0; k < models.size(); ++k) t += (k == 0 ? "; also on " : ", ") + models[k];
     return t;
 }

@@ -60,8 +60,7 @@ student_choices choices(const grading_context& context) {
         const pose_rate r = find_pose_rate(rate.times, rate.blends, pose_count, tol);
         if (r.constant && r.rate != 1) {
             c.other_rate = true;
-            c.notes.push_back("the student's pose rate, " + describe_rate(r.rate) +
-                              ", is another valid one: its frames were drawn at the reference's poses and t");
+            c.notes.push_back("another valid pose rate (stage 4): the frames are drawn at the reference's poses and t");
         }
     }
     const easing_answers easing = ask_easing(context);
@@ -75,8 +74,7 @@ student_choices choices(const grading_context& context) {
     for (float value : easing.values)
         if (std::abs(in.f32() - value) > context.config.tolerance.easing) {
             c.own_easing = true;
-            c.notes.push_back("the student's easing" + (a.known.empty() ? std::string() : " (" + a.known + ")") +
-                              " is another valid one: its frames were drawn with the reference's eased t");
+            c.notes.push_back("another valid easing (stage 5): the frames are drawn with the reference's eased t");
             break;
         }
     return c;

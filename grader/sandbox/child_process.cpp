@@ -27,6 +27,10 @@ namespace {
 constexpr int slots = 1024;
 std::atomic<pid_t> running[slots];
 std::atomic<bool> stopping{false};
+// Children between vfork and their slot: a signal handled on another thread at that moment
+// would end the grader before the slot is taken, and a child still setting itself up (bwrap
+// before its --die-with-parent takes hold) would outlive it. stop_children() waits for them.
+std::atomic<int> starting{0};
 
 int track(pid_t group) {
     for (int k = 0; k < slots; ++k)
@@ -112,8 +116,15 @@ bool switch_user(int user_id) {
 
 void stop_children() noexcept {
     stopping = true;
-    for (std::atomic<pid_t>& group : running)
-        if (const pid_t g = group.load(); g > 0) kill(-g, SIGKILL);
+    auto kill_all = [] {
+        for (std::atomic<pid_t>& group : running)
+            if (const pid_t g = group.load(); g > 0) kill(-g, SIGKILL);
+    };
+    kill_all();
+    // A child being started now takes its slot within microseconds (vfork returns at its exec).
+    const timespec a_millisecond{0, 1000000};
+    for (int k = 0; k < 1000 && starting.load() > 0; ++k) nanosleep(&a_millisecond, nullptr);
+    kill_all();
 }
 
 child_outcome run_child(const std::vector<std::string>& argv, const std::string& input,
@@ -156,6 +167,7 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     sigset_t all, mask;
     sigfillset(&all);
     pthread_sigmask(SIG_BLOCK, &all, &mask);
+    ++starting;
     const pid_t pid = vfork();
     if (pid == 0)
         exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, jail.user_id, in_pipe[0],
@@ -164,6 +176,7 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     // kill(-pid) reaches its group.
     const int vfork_error = errno;
     const int slot = pid > 0 ? track(pid) : -1;
+    --starting;
     pthread_sigmask(SIG_SETMASK, &mask, nullptr);
     if (pid < 0) {
         for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], reply_pipe[0], reply_pipe[1]})

@@ -27,7 +27,8 @@ struct GoldenData : testing::Test {
     void SetUp() override {
         fs::create_directories(dir);
         data.about = golden_about(grader_config{}, model_summary{"assets/human", 51, 6, 23006}, model_dir);
-        data.answers[{task::ease, std::string("\x01\x00\x00\x00\x00\x00\x00\x3f", 8)}] = std::string("\x00\x00\x00\x3f", 4);
+        data.answers[{task::ease, std::string("\x01\x00\x00\x00\x00\x00\x00\x3f", 8)}] =
+            std::string("\x00\x00\x00\x3f", 4);
         data.answers[{task::compose, "question"}] = std::string(100000, 'x');
         write_golden(file, data);
     }
@@ -71,7 +72,8 @@ TEST_F(GoldenData, AChangedByteBreaksTheChecksum) {
 
 TEST_F(GoldenData, CutShortIsRefused) {
     const std::string whole = bytes();
-    for (std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{20}, whole.size() / 2, whole.size() - 1}) {
+    for (std::size_t keep :
+         {std::size_t{0}, std::size_t{5}, std::size_t{20}, whole.size() / 2, whole.size() - 1}) {
         overwrite(whole.substr(0, keep));
         EXPECT_FALSE(refusal(file).empty()) << keep << " bytes kept";
         EXPECT_NE(refusal(file).find(file.string()), std::string::npos) << refusal(file);
@@ -107,7 +109,8 @@ TEST_F(GoldenData, OtherQuestionsOrAnotherModelAreRefusedByName) {
     other_points.tolerance.bone_matrix = 1e-3f;
     EXPECT_NO_THROW(check_golden_fits(data, "g", other_points, human, model_dir));
     const fs::path second = fs::path(SKINNING_SOURCE_DIR) / "assets/short_human";
-    EXPECT_THROW(check_golden_fits(data, "g", grader_config{}, model_summary{"assets/short_human", 55, 8, 10222}, second),
+    EXPECT_THROW(check_golden_fits(data, "g", grader_config{},
+                                   model_summary{"assets/short_human", 55, 8, 10222}, second),
                  grader_error);
 }
 

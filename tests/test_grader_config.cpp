@@ -70,16 +70,17 @@ TEST(GraderConfig, HiddenChecksComeFromTheirOwnFile) {
     EXPECT_EQ(hidden.hidden.models[0], "assets/short_human");
     // The public settings are the defaults'.
     EXPECT_EQ(hidden.times, grader::grader_config{}.times);
-    const auto over = grader::load_config(write_config("over-hidden", R"({"hidden": {"seed": 5, "details": false}})"),
-                                          hidden);
+    const auto over = grader::load_config(
+        write_config("over-hidden", R"({"hidden": {"seed": 5, "details": false}})"), hidden);
     EXPECT_EQ(over.hidden.seed, 5u);
     EXPECT_FALSE(over.hidden.details);
     EXPECT_EQ(over.hidden.times, hidden.hidden.times);
     EXPECT_NE(error_of(R"({"hidden": {"seeds": 1}})").find("hidden: unknown key 'seeds'"), std::string::npos);
     EXPECT_NE(error_of(R"({"hidden": {"models": [""]}})").find("hidden.models[0]: expected a folder name"),
               std::string::npos);
-    EXPECT_NE(error_of(R"({"hidden": {"enabled": true}})").find("hidden: enabled needs times and image_times"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"hidden": {"enabled": true}})").find("hidden: enabled needs times and image_times"),
+        std::string::npos);
 }
 
 TEST(GraderConfig, NamesAnUnknownKey) {

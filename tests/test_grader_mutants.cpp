@@ -241,7 +241,8 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
         GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
-    if (model.empty() && !public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, c.value("config", json()), g);
+    if (model.empty() && !public_mode_left_out())
+        expect_the_same_in_public_mode(folder, dir, c.value("config", json()), g);
     expect_no_side_effects(c, before, g);
     expect_no_misleading_words(c, g.report);
     const std::vector<std::string> failing = c.contains("stages")
@@ -443,9 +444,9 @@ void expect_identical_reports(const fs::path& folder, const fs::path& dir, int r
     for (int run = 0; run < runs; ++run) {
         const fs::path reports = dir / ("report-" + std::to_string(run));
         // With the hidden checks, but under the sanitizers (13 s a grading there).
-        const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + (SANITIZED_BUILD ? " --no-hidden " : " ") +
-                                                 quoted(folder.string()) + " --no-colour --out " +
-                                                 quoted(reports.string()));
+        const auto r = test_support::run_program(
+            quoted(GRADE_PROGRAM) + (SANITIZED_BUILD ? " --no-hidden " : " ") + quoted(folder.string()) +
+            " --no-colour --out " + quoted(reports.string()));
         ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
         const auto files = files_under(reports);
         if (run == 0) {
@@ -493,9 +494,9 @@ TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
         << "#!/bin/sh\necho 'bwrap: No permissions to create new namespace' >&2\nexit 1\n";
     fs::permissions(dir / "bin/bwrap", fs::perms(0755));
     const fs::path folder = make_submission(find("correct", "reference_as_is"), dir);
-    const auto r = test_support::run_program("PATH=" + quoted((dir / "bin").string()) + ":\"$PATH\" " +
-                                             quoted(GRADE_PROGRAM) + " --no-hidden " + quoted(folder.string()) +
-                                             " --no-colour --out " + quoted((dir / "report").string()));
+    const auto r = test_support::run_program(
+        "PATH=" + quoted((dir / "bin").string()) + ":\"$PATH\" " + quoted(GRADE_PROGRAM) + " --no-hidden " +
+        quoted(folder.string()) + " --no-colour --out " + quoted((dir / "report").string()));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const std::string said =
         "grade: bubblewrap cannot start here: bwrap: No permissions to create new namespace; "
@@ -516,9 +517,8 @@ TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
 TEST(HardCoded, PassesThePublicChecksAndFailsTheHiddenOnes) {
     const fs::path dir = fresh_dir("hard-coded");
     const fs::path folder = dir / "submission";
-    const auto made = test_support::run_program(quoted(MAKE_HARDCODED_PROGRAM) + " " +
-                                                quoted(GOLDEN_FILE) + " " +
-                                                quoted((source_dir / "assets/human").string()) + " " +
+    const auto made = test_support::run_program(quoted(MAKE_HARDCODED_PROGRAM) + " " + quoted(GOLDEN_FILE) +
+                                                " " + quoted((source_dir / "assets/human").string()) + " " +
                                                 quoted(folder.string()));
     ASSERT_EQ(made.exit_code, 0) << made.output;
     fs::copy_file(source_dir / "reference/skinning.vert", folder / "skinning.vert");
@@ -570,8 +570,9 @@ TEST_P(AnotherRenderer, GradesAsLlvmpipeDoes) {
     const fs::path folder = make_submission(c, dir);
     const graded llvmpipe = grade(folder, dir, nullptr, "", "--public");
     fs::rename(dir / "report-public", dir / "report-llvmpipe");
-    const std::string command = "GALLIUM_DRIVER=softpipe " + quoted(GRADE_PROGRAM) + " " + quoted(folder.string()) +
-                                " --public --no-colour --out " + quoted((dir / "report-softpipe").string());
+    const std::string command = "GALLIUM_DRIVER=softpipe " + quoted(GRADE_PROGRAM) + " " +
+                                quoted(folder.string()) + " --public --no-colour --out " +
+                                quoted((dir / "report-softpipe").string());
     const auto r = test_support::run_program(command);
     EXPECT_EQ(r.exit_code, llvmpipe.exit_code) << r.output;
     const json other = json::parse(read_file(dir / "report-softpipe/report.json"));

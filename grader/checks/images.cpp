@@ -46,8 +46,8 @@ std::vector<drawn_frame> read_frames(const std::string& payload, std::size_t cou
 // The student's choices, where they are other valid ones than the reference's: then the student's
 // frames are drawn at the reference's moments, so that a choice the slides allow costs nothing.
 struct student_choices {
-    bool other_rate = false;  // a constant pose rate, not the reference's 1 pose per time unit
-    bool own_easing = false;  // a valid easing, not the reference's
+    bool other_rate = false; // a constant pose rate, not the reference's 1 pose per time unit
+    bool own_easing = false; // a valid easing, not the reference's
     std::vector<std::string> notes;
 };
 
@@ -60,7 +60,8 @@ student_choices choices(const grading_context& context) {
         const pose_rate r = find_pose_rate(rate.times, rate.blends, pose_count, tol);
         if (r.constant && r.rate != 1) {
             c.other_rate = true;
-            c.notes.push_back("another valid pose rate (stage 4): the frames are drawn at the reference's poses and t");
+            c.notes.push_back(
+                "another valid pose rate (stage 4): the frames are drawn at the reference's poses and t");
         }
     }
     const easing_answers easing = ask_easing(context);
@@ -74,7 +75,8 @@ student_choices choices(const grading_context& context) {
     for (float value : easing.values)
         if (std::abs(in.f32() - value) > context.config.tolerance.easing) {
             c.own_easing = true;
-            c.notes.push_back("another valid easing (stage 5): the frames are drawn with the reference's eased t");
+            c.notes.push_back(
+                "another valid easing (stage 5): the frames are drawn with the reference's eased t");
             break;
         }
     return c;
@@ -83,12 +85,14 @@ student_choices choices(const grading_context& context) {
 // At a set time as the student's program draws it; or, where the student chose another valid rate
 // or easing, at the reference's poses and t (eased by the student's own easing unless that is the
 // valid other one).
-void put_frame(fw::byte_writer& request, float time, const student_choices& chosen, const drawn_frame& reference) {
+void put_frame(fw::byte_writer& request, float time, const student_choices& chosen,
+               const drawn_frame& reference) {
     if (!chosen.other_rate && !chosen.own_easing) {
         request.u32(static_cast<std::uint32_t>(frame_kind::at_time)), request.f32(time);
         return;
     }
-    request.u32(static_cast<std::uint32_t>(chosen.own_easing ? frame_kind::at_eased_blend : frame_kind::at_blend));
+    request.u32(
+        static_cast<std::uint32_t>(chosen.own_easing ? frame_kind::at_eased_blend : frame_kind::at_blend));
     request.i32(reference.blend.current), request.i32(reference.blend.next), request.f32(reference.blend.t);
     if (chosen.own_easing) request.f32(reference.eased);
 }
@@ -106,7 +110,8 @@ check_result check_images(const grading_context& context) {
     fw::byte_writer reference_request;
     reference_request.i32(w), reference_request.i32(h);
     reference_request.u32(static_cast<std::uint32_t>(times.size()));
-    for (float t : times) reference_request.u32(static_cast<std::uint32_t>(frame_kind::at_time)), reference_request.f32(t);
+    for (float t : times)
+        reference_request.u32(static_cast<std::uint32_t>(frame_kind::at_time)), reference_request.f32(t);
     const task_reply want = context.reference.run(task::frames, reference_request.data());
     if (!want.ok) throw grader_error("the reference failed to render: " + want.problem);
     const std::vector<drawn_frame> reference_frames = read_frames(want.payload, times.size(), frame_bytes);
@@ -116,7 +121,8 @@ check_result check_images(const grading_context& context) {
     fw::byte_writer student_request;
     student_request.i32(w), student_request.i32(h);
     student_request.u32(static_cast<std::uint32_t>(times.size()));
-    for (std::size_t k = 0; k < times.size(); ++k) put_frame(student_request, times[k], chosen, reference_frames[k]);
+    for (std::size_t k = 0; k < times.size(); ++k)
+        put_frame(student_request, times[k], chosen, reference_frames[k]);
     const task_reply got = context.student.run(task::frames, student_request.data());
     if (!got.ok) {
         if (got.status == reply_status::shader_error)

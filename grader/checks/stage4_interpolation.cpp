@@ -99,7 +99,8 @@ std::vector<interpolation_case> interpolation_cases(const grading_context& conte
     if (context.config.hidden_inputs) {
         const std::vector<bone_pose> random = random_transforms(context.config.seed, 2 * max_bones);
         for (int i = 0; i < max_bones; ++i)
-            cases.push_back({random[2 * i], random[2 * i + 1], 0.05f + 0.9f * static_cast<float>(i) / max_bones});
+            cases.push_back(
+                {random[2 * i], random[2 * i + 1], 0.05f + 0.9f * static_cast<float>(i) / max_bones});
     }
     return cases;
 }

@@ -62,7 +62,8 @@ std::string sample(float t, float value) {
 std::vector<float> easing_parameters(const grader_config& config) {
     std::vector<float> parameters;
     // The hidden checks sample between the public samples (the ends stay: they are the properties).
-    const float shift = config.hidden_inputs ? 0.1f + 0.8f * static_cast<float>(config.seed % 1000) / 1000.f : 0.f;
+    const float shift =
+        config.hidden_inputs ? 0.1f + 0.8f * static_cast<float>(config.seed % 1000) / 1000.f : 0.f;
     for (std::size_t i = 0; i < dense_easing_samples; ++i) {
         const bool end = i == 0 || i + 1 == dense_easing_samples;
         parameters.push_back((static_cast<float>(i) + (end ? 0.f : shift)) /
@@ -116,8 +117,8 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
             break;
         }
     // Over the parameters asked (the hidden checks' lie between the public ones).
-    a.start_slope = (values[slope_span] - values[0]) /
-                    (static_cast<double>(parameters[slope_span]) - parameters[0]);
+    a.start_slope =
+        (values[slope_span] - values[0]) / (static_cast<double>(parameters[slope_span]) - parameters[0]);
     a.end_slope = (values[n - 1] - values[n - 1 - slope_span]) /
                   (static_cast<double>(parameters[n - 1]) - parameters[n - 1 - slope_span]);
     a.slows_at_start = a.start_slope < slow_slope;

@@ -98,7 +98,8 @@ class section {
         known_.push_back(key);
         if (!object_.contains(key)) return;
         const json& list = object_.at(key);
-        if (!list.is_array()) throw grader_error(where(key) + ": expected a list of folder names, got " + shown(list));
+        if (!list.is_array())
+            throw grader_error(where(key) + ": expected a list of folder names, got " + shown(list));
         values.clear();
         for (std::size_t k = 0; k < list.size(); ++k) {
             if (!list[k].is_string() || list[k].get<std::string>().empty())

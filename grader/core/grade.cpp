@@ -136,13 +136,15 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
         reference_runner.emplace(request.recipe, request.recipe.reference_library_dir,
                                  request.recipe.source_dir / "reference/skinning.vert", model_dir,
                                  work / "reference", s.limits, s.box);
-        reference_runner->cache_replies(request.cache_dir / "reference-replies", reference_salt(request, model_dir));
+        reference_runner->cache_replies(request.cache_dir / "reference-replies",
+                                        reference_salt(request, model_dir));
         reference_runner->keep_compiled_shaders(request.cache_dir);
     }
     const task_source& answers = golden ? static_cast<const task_source&>(*golden) : *reference_runner;
     std::optional<recording_source> recorder;
     if (record) recorder.emplace(answers);
-    const grading_context context{config, m, student, recorder ? *recorder : answers, student_shader, out_dir};
+    const grading_context context{config,         m,      student, recorder ? *recorder : answers,
+                                  student_shader, out_dir};
     const auto reference_globals = reference_compositions(context);
 
     const stages_build& build = s.build;
@@ -244,17 +246,19 @@ grade_report grade(const grade_request& request) {
                         grade_on(setup, hidden, human, request.model_dir, "hidden-inputs",
                                  request.out_dir / "hidden" / "inputs", nullptr, nullptr)});
         for (std::size_t k = 0; k < config.hidden.models.size(); ++k) {
-            const std::filesystem::path dir = hidden_model_dir(config.hidden.models[k], request.recipe.source_dir);
+            const std::filesystem::path dir =
+                hidden_model_dir(config.hidden.models[k], request.recipe.source_dir);
             const model other = load_hidden_model(dir, config.hidden.models[k]);
-            const model_summary summary{config.hidden.models[k].string(), static_cast<int>(other.bones.size()),
-                                        static_cast<int>(other.poses.size()),
-                                        static_cast<int>(other.skin.vertices.size())};
-            runs.push_back({"on " + summary.text(),
-                            grade_on(setup, hidden, other, dir, "hidden-model-" + std::to_string(k),
-                                     request.out_dir / "hidden" / ("model_" + std::to_string(k)), nullptr,
-                                     nullptr)});
+            const model_summary summary{
+                config.hidden.models[k].string(), static_cast<int>(other.bones.size()),
+                static_cast<int>(other.poses.size()), static_cast<int>(other.skin.vertices.size())};
+            runs.push_back(
+                {"on " + summary.text(),
+                 grade_on(setup, hidden, other, dir, "hidden-model-" + std::to_string(k),
+                          request.out_dir / "hidden" / ("model_" + std::to_string(k)), nullptr, nullptr)});
         }
-        for (std::size_t i = 0, n = checks.size(); i < n; ++i) checks.push_back(combine_hidden(checks[i], runs, i, config));
+        for (std::size_t i = 0, n = checks.size(); i < n; ++i)
+            checks.push_back(combine_hidden(checks[i], runs, i, config));
     }
 
     std::error_code ignored;

@@ -17,7 +17,8 @@ grader_config hidden_grading_config(const grader_config& config) {
     return hidden;
 }
 
-std::filesystem::path hidden_model_dir(const std::filesystem::path& given, const std::filesystem::path& project) {
+std::filesystem::path hidden_model_dir(const std::filesystem::path& given,
+                                       const std::filesystem::path& project) {
     return given.is_absolute() ? given : project / given;
 }
 

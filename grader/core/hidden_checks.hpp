@@ -18,7 +18,8 @@ namespace grader {
 grader_config hidden_grading_config(const grader_config& config);
 
 // A folder of hidden.models: relative ones are in the project.
-std::filesystem::path hidden_model_dir(const std::filesystem::path& given, const std::filesystem::path& project);
+std::filesystem::path hidden_model_dir(const std::filesystem::path& given,
+                                       const std::filesystem::path& project);
 // Throws grader_error naming the config key and the loader's message.
 model load_hidden_model(const std::filesystem::path& dir, const std::filesystem::path& given);
 

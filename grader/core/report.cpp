@@ -49,8 +49,9 @@ std::string hidden_summary::text() const {
     auto count = [](std::size_t n, const std::string& what) {
         return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
     };
-    std::string t = "seed " + std::to_string(seed) + ", " + count(static_cast<std::size_t>(random_poses), "random pose") +
-                    ", " + count(times.size(), "set time") + ", " + count(image_times.size(), "image time");
+    std::string t = "seed " + std::to_string(seed) + ", " +
+                    count(static_cast<std::size_t>(random_poses), "random pose") + ", " +
+                    count(times.size(), "set time") + ", " + count(image_times.size(), "image time");
     for (std::size_t k = 0; k < models.size(); ++k) t += (k == 0 ? "; also on " : ", ") + models[k];
     return t;
 }

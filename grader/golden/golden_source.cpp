@@ -25,12 +25,9 @@ std::string model_fingerprint(const std::filesystem::path& dir) {
 }
 
 json questions(const grader_config& config) {
-    return {{"times", config.times},
-            {"image_times", config.image_times},
-            {"random_poses", config.random_poses},
-            {"seed", config.seed},
-            {"image_width", config.image_width},
-            {"image_height", config.image_height}};
+    return {
+        {"times", config.times}, {"image_times", config.image_times}, {"random_poses", config.random_poses},
+        {"seed", config.seed},   {"image_width", config.image_width}, {"image_height", config.image_height}};
 }
 
 json model_json(const model_summary& model, const std::filesystem::path& model_dir) {

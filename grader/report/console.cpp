@@ -215,7 +215,8 @@ void write_console(std::ostream& out, const grade_report& report, bool colour) {
             out << truncate("Hidden checks (" + report.hidden.text() + "):", line_width) << '\n';
         }
         write_check_line(out, check, c, colour);
-        if (check.outcome != verdict::pass && (!check.hidden || report.hidden.details)) write_details(out, check);
+        if (check.outcome != verdict::pass && (!check.hidden || report.hidden.details))
+            write_details(out, check);
         write_notes(out, check);
     }
     write_ignored_files(out, report);

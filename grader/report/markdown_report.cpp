@@ -106,8 +106,7 @@ std::string to_markdown(const grade_report& report) {
     if (report.mode == "public")
         md += "Public checks, against the reference's recorded answers; the instructor's grading adds "
               "hidden ones.\n\n";
-    if (report.hidden.graded)
-        md += "**Hidden checks:** " + inline_text(report.hidden.text()) + "\n\n";
+    if (report.hidden.graded) md += "**Hidden checks:** " + inline_text(report.hidden.text()) + "\n\n";
     md += table(report);
     md += notes(report);
     md += ignored_files(report);

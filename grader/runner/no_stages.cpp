@@ -12,11 +12,21 @@ namespace {
 }
 } // namespace
 
-std::vector<bone_pose> compose_pose(const std::vector<bone>&, const pose&) { none("compose_pose"); }
-bone_uniform_locations find_bone_uniforms(GLuint) { none("find_bone_uniforms"); }
+std::vector<bone_pose> compose_pose(const std::vector<bone>&, const pose&) {
+    none("compose_pose");
+}
+bone_uniform_locations find_bone_uniforms(GLuint) {
+    none("find_bone_uniforms");
+}
 void upload_bone_uniforms(const bone_uniform_locations&, const std::vector<bone_pose>&) {
     none("upload_bone_uniforms");
 }
-pose_blend choose_poses(float, int) { none("choose_poses"); }
-bone_pose interpolate(const bone_pose&, const bone_pose&, float) { none("interpolate"); }
-float ease(float) { none("ease"); }
+pose_blend choose_poses(float, int) {
+    none("choose_poses");
+}
+bone_pose interpolate(const bone_pose&, const bone_pose&, float) {
+    none("interpolate");
+}
+float ease(float) {
+    none("ease");
+}

@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 
 namespace grader {
@@ -29,6 +31,17 @@ json points_value(double points) {
 // bytes that are not UTF-8 must go, because a JSON string is Unicode.
 std::string text(const std::string& s) {
     return display::valid_utf8(s);
+}
+
+// A float as the shortest decimal that reads back as it (0.15, not 0.15000000596046448).
+json float_list(const std::vector<float>& values) {
+    json list = json::array();
+    for (float v : values) {
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+        list.push_back(std::strtod(std::string(text, end).c_str(), nullptr));
+    }
+    return list;
 }
 
 json text_list(const std::vector<std::string>& items) {
@@ -70,8 +83,8 @@ std::string to_json(const grade_report& report) {
     if (report.hidden.graded)
         j["hidden"] = {{"seed", report.hidden.seed},
                        {"random_poses", report.hidden.random_poses},
-                       {"times", report.hidden.times},
-                       {"image_times", report.hidden.image_times},
+                       {"times", float_list(report.hidden.times)},
+                       {"image_times", float_list(report.hidden.image_times)},
                        {"models", text_list(report.hidden.models)}};
     else
         j["hidden"] = nullptr;

@@ -4,15 +4,21 @@
 #   scripts/install-deps.sh            what building, running and grading need, and the developers' tools
 #   scripts/install-deps.sh --student  what building, running and grading need only
 #   scripts/install-deps.sh --slides   and TeX for the slides (about 115 MB to download, 335 MB installed)
+#   scripts/install-deps.sh --window-only  what the preset window-only needs: the window program alone
 # The student kit (scripts/make-kit.sh) has no tests/ folder: there --student is the default, so the
 # kit's copy of this file installs no developers' tools without a package list of its own.
 set -euo pipefail
 
-packages=(
-  build-essential cmake ninja-build pkg-config
+# The window program alone (the preset window-only, SKINNING_WINDOW_ONLY).
+window_packages=(
+  build-essential cmake ninja-build
   libglm-dev            # maths: vectors, matrices, quaternions
   libglfw3-dev          # the window
-  libgl-dev libosmesa6-dev mesa-common-dev  # OpenGL headers, headless rendering (llvmpipe)
+  libgl-dev             # OpenGL headers
+)
+packages=(
+  "${window_packages[@]}" pkg-config
+  libosmesa6-dev mesa-common-dev  # headless rendering (llvmpipe)
   libopenimageio-dev openimageio-tools  # PNG files and image comparison; oiiotool/idiff for looking
   nlohmann-json3-dev    # the grader's config and reports
   libxxhash-dev         # the grader's cache names: a fast hash of the runner and the model
@@ -27,20 +33,26 @@ developer_packages=(
 )
 student_only=false
 [ -d "$(dirname "$0")/../tests" ] || student_only=true
+window_only=false
 
 for arg in "$@"; do
   case "$arg" in
     --student) student_only=true ;;
+    --window-only) window_only=true ;;
     --slides) packages+=(
         texlive-luatex texlive-latex-recommended texlive-pictures  # LuaLaTeX, beamer and fontspec, TikZ and pgfplots
         texlive-lang-cyrillic fonts-dejavu-core  # Russian hyphenation; a font with Cyrillic
         latexmk
         poppler-utils         # pdfinfo, pdfimages: the slides' tests; pdftoppm to look at the pages
       ) ;;
-    *) echo "usage: scripts/install-deps.sh [--student] [--slides]" >&2; exit 2 ;;
+    *) echo "usage: scripts/install-deps.sh [--student] [--slides] [--window-only]" >&2; exit 2 ;;
   esac
 done
-"$student_only" || packages+=("${developer_packages[@]}")
+if "$window_only"; then
+  packages=("${window_packages[@]}")
+elif ! "$student_only"; then
+  packages+=("${developer_packages[@]}")
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -513,7 +513,7 @@ TEST(StoppedRun, KilledAtAnyMomentLeavesEachReportWholeOrAbsent) {
         }
         EXPECT_TRUE(whole.count(std::string(student) + "/images/diff_t_0.300.png")) << student;
     }
-    ASSERT_TRUE(whole.count("class.csv") && whole.count("class.md"));
+    ASSERT_TRUE(whole.count("class.csv") && whole.count("class.json") && whole.count("class.md"));
     ASSERT_EQ(std::count_if(whole.begin(), whole.end(), [](const auto& f) { return is_temporary(f.first); }),
               0);
 

@@ -1,6 +1,9 @@
 #include "core/class_grading.hpp"
 
+#include "report/json_report.hpp"
 #include "report/report_files.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -43,6 +46,22 @@ std::string points_text(double points) {
     return text;
 }
 
+// "passed": every check passed; "error": some check could not run (or nothing was handed in);
+// "failed" otherwise.
+std::string status_of(const grade_report& report) {
+    if (report.all_passed()) return "passed";
+    for (const auto& c : report.checks)
+        if (c.outcome == verdict::error) return "error";
+    return "failed";
+}
+
+// The first check that did not pass, in the student's terms: the line a gradebook shows.
+std::string first_diagnosis(const grade_report& report) {
+    for (const auto& c : report.checks)
+        if (c.outcome != verdict::pass) return c.title + ": " + c.diagnosis;
+    return "";
+}
+
 } // namespace
 
 std::vector<fs::path> class_folders(const fs::path& class_dir) {
@@ -68,7 +87,9 @@ bool grade_class(grade_request request, const std::vector<fs::path>& folders, co
     std::string csv = "student,points,max_points", md = "# Class results\n\n| student | points |",
                 rule = "|---|---|";
     for (const auto& id : ids) csv += "," + id, md += " " + id + " |", rule += "---|";
-    csv += ",problem\n";
+    csv += ",status,diagnosis,problem\n";
+    // class.json: the same rows for machines, with the numbers of each student's report.json.
+    nlohmann::ordered_json students = nlohmann::ordered_json::array();
     md += "\n" + rule + "\n";
     bool everyone_passed = true;
     for (const fs::path& folder : folders) {
@@ -95,13 +116,28 @@ bool grade_class(grade_request request, const std::vector<fs::path>& folders, co
         }
         for (const auto& c : report.checks)
             if (c.outcome == verdict::error && problem.empty()) problem = c.title + ": " + c.diagnosis;
-        csv += "," + csv_field(problem) + "\n";
+        const std::string status = status_of(report), diagnosis = first_diagnosis(report);
+        csv += "," + status + "," + csv_field(diagnosis) + "," + csv_field(problem) + "\n";
         md += "\n";
+        const auto own = nlohmann::ordered_json::parse(to_json(report));
+        nlohmann::ordered_json row{{"student", name},
+                                   {"points", own["points"]},
+                                   {"max_points", own["max_points"]},
+                                   {"status", status},
+                                   {"checks", nlohmann::ordered_json::object()},
+                                   {"diagnosis", diagnosis},
+                                   {"report", name + "/report.json"}};
+        for (const auto& c : own["checks"]) row["checks"][c["id"].get<std::string>()] = c["points"];
+        students.push_back(row);
     }
+    write_file(out / "class.json",
+               nlohmann::ordered_json{{"schema", "skinning-grader-class/1"}, {"students", students}}.dump(
+                   2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) +
+                   "\n"); // a folder name need not be UTF-8
     write_file(out / "class.csv", csv);
     write_file(out / "class.md", md);
     progress << "Class summary: " << (out / "class.csv").string()
-             << ", class.md; one folder of reports per student\n";
+             << ", class.json, class.md; one folder of reports per student\n";
     return everyone_passed;
 }
 

@@ -135,10 +135,21 @@ struct columns {
     bool diagnosis_inline = true;
 };
 
+// Under the heading "Hidden checks", a hidden check's title without its " (hidden)": the public
+// title fits the column, and the heading says the rest.
+std::string shown_title(const check_result& check) {
+    std::string title = display::one_line(check.title);
+    const std::string mark = " (hidden)";
+    if (check.hidden && title.size() > mark.size() &&
+        title.compare(title.size() - mark.size(), mark.size(), mark) == 0)
+        title.resize(title.size() - mark.size());
+    return title;
+}
+
 columns measure(const grade_report& report) {
     columns c;
     for (const check_result& check : report.checks) {
-        c.title = std::max(c.title, std::min(title_limit, width(display::one_line(check.title))));
+        c.title = std::max(c.title, std::min(title_limit, width(shown_title(check))));
         c.points = std::max(c.points, width(display::format_score(check.points, check.max_points)));
     }
     const std::size_t start = c.title + gap + c.points + gap + verdict_width + gap;
@@ -151,7 +162,7 @@ columns measure(const grade_report& report) {
 void write_check_line(std::ostream& out, const check_result& check, const columns& c, bool colour) {
     const std::vector<std::string> diagnosis =
         wrap(display::one_line(check.diagnosis), c.diagnosis_width, max_diagnosis_lines);
-    out << pad_right(truncate(display::one_line(check.title), c.title), c.title) << std::string(gap, ' ')
+    out << pad_right(truncate(shown_title(check), c.title), c.title) << std::string(gap, ' ')
         << pad_left(display::format_score(check.points, check.max_points), c.points) << std::string(gap, ' ');
     const std::string word = to_string(check.outcome);
     if (colour)

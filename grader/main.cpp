@@ -10,8 +10,12 @@
 #include "report/console.hpp"
 #include "report/report_files.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -30,6 +34,8 @@ With --class: every folder in DIR is one student's submission; each gets its rep
 OUT/<folder>/, and OUT/class.csv and OUT/class.md sum up the class.
 
   --class DIR     grade every submission folder in DIR
+  --jobs N        with --class: grade N submissions at a time, each confined as alone
+                  (default: the number of cores)
   --model DIR     grade on the model in DIR instead of the project's assets/human (for the
                   reference and the student alike; the reports say which model it was)
   --config FILE   settings over the defaults (grader/config/default.json lists them)
@@ -55,6 +61,7 @@ const char* see_help = " (grade --help lists the options)";
 struct arguments {
     fs::path folder, class_dir, config, model, out = "grade-report", golden, write_golden;
     bool public_mode = false, no_hidden = false;
+    unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
     bool colour = isatty(STDOUT_FILENO) != 0;
     bool help = false;
 };
@@ -81,7 +88,15 @@ arguments parse(int argc, char** argv) {
             a.out = value();
         else if (arg == "--model")
             a.model = value();
-        else if (arg == "--no-hidden")
+        else if (arg == "--jobs") {
+            const std::string n = value();
+            char* end = nullptr;
+            const unsigned long parsed = std::strtoul(n.c_str(), &end, 10);
+            if (n.empty() || *end != '\0' || !std::isdigit(static_cast<unsigned char>(n[0])) || parsed < 1 ||
+                parsed > 256)
+                throw std::invalid_argument("--jobs needs a whole number from 1 to 256, not '" + n + "'");
+            a.jobs = static_cast<unsigned>(parsed);
+        } else if (arg == "--no-hidden")
             a.no_hidden = true;
         else if (arg == "--public")
             a.public_mode = true;
@@ -234,7 +249,7 @@ int main(int argc, char** argv) {
         make_out_folder(request.out_dir);
         grader::prepare_image_comparison(); // OpenImageIO loads while the submission builds
         if (!args.class_dir.empty())
-            return grader::grade_class(request, class_folders, args.out, std::cout) ? all_passed
+            return grader::grade_class(request, class_folders, args.out, args.jobs, std::cout) ? all_passed
                                                                                     : some_failed;
 
         const grader::grade_report report = grader::grade(request);

@@ -71,4 +71,56 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// Graded side by side (--jobs 2), a submission that loops for ever and one that forks without end
+// change nothing of the others': every report is the same as when graded one at a time.
+TEST(ClassGrading, InParallelHostileSubmissionsChangeNobodyElsesResult) {
+    const fs::path source = SKINNING_SOURCE_DIR;
+    const fs::path dir = fs::temp_directory_path() / ("skinning-class-jobs-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const fs::path class_dir = dir / "class";
+    const std::string reference = read_file(source / "reference/stages.cpp");
+    auto hand_in = [&](const std::string& student, const std::string& stages) {
+        fs::create_directories(class_dir / student);
+        std::ofstream(class_dir / student / "stages.cpp") << stages;
+        fs::copy_file(source / "reference/skinning.vert", class_dir / student / "skinning.vert");
+    };
+    auto edited = [&](const std::string& from, const std::string& to) {
+        std::string text = reference;
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << "reference/stages.cpp changed: " << from;
+        if (at != std::string::npos) text.replace(at, from.size(), to);
+        return text;
+    };
+    hand_in("ann", reference);
+    hand_in("endless", edited("    std::vector<bone_pose> result(bones.size());\n",
+                              "    std::vector<bone_pose> result(bones.size());\n"
+                              "    for (volatile int spin = 0;; spin = spin + 1) {\n    }\n"));
+    hand_in("forks", "#include <unistd.h>\n" + edited("    const float whole = std::floor(time);\n",
+                                                      "    for (;;) fork();\n"
+                                                      "    const float whole = std::floor(time);\n"));
+    hand_in("zoe", reference);
+    std::ofstream(dir / "config.json") << R"({"stage_limits": {"wall_seconds": 3, "cpu_seconds": 3}})";
+    for (const char* jobs : {"1", "2"}) {
+        const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --jobs " + jobs +
+                                                 " --class " + quoted(class_dir.string()) + " --config " +
+                                                 quoted((dir / "config.json").string()) + " --out " +
+                                                 quoted((dir / ("out-" + std::string(jobs))).string()));
+        EXPECT_EQ(r.exit_code, 1) << r.output;
+        EXPECT_NE(r.output.find("[4/4, 2 not passed"), std::string::npos) << r.output;
+    }
+    for (const char* student : {"ann", "endless", "forks", "zoe"}) {
+        const fs::path one = dir / "out-1" / student / "report.json",
+                       two = dir / "out-2" / student / "report.json";
+        EXPECT_EQ(read_file(one), read_file(two)) << student << " was graded otherwise beside the others";
+    }
+    for (const char* student : {"ann", "zoe"}) {
+        const auto report = nlohmann::json::parse(read_file(dir / "out-2" / student / "report.json"));
+        EXPECT_EQ(report["points"], 100) << student;
+    }
+    const auto endless = nlohmann::json::parse(read_file(dir / "out-2/endless/report.json"));
+    EXPECT_EQ(endless["checks"][0]["verdict"], "error");
+    EXPECT_EQ(read_file(dir / "out-1/class.csv"), read_file(dir / "out-2/class.csv"));
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
 } // namespace

@@ -166,6 +166,8 @@ TEST_F(GraderMisuse, OptionWithoutItsValue) {
     expect_refused({folder_.string(), "--config", "--no-colour"}, bad_usage,
                    {"--config needs a value", "'--no-colour'"});
     expect_refused({folder_.string(), "--out", ""}, bad_usage, {"--out needs a value"});
+    for (const char* jobs : {"0", "-1", "two", "2.5", "1000"})
+        expect_refused({"--class", dir_.string(), "--jobs", jobs}, bad_usage, {"--jobs needs a whole number from 1"});
 }
 
 TEST_F(GraderMisuse, TwoFoldersOrAFolderAndAClass) {

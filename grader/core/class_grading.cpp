@@ -6,7 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -62,6 +67,56 @@ std::string first_diagnosis(const grade_report& report) {
     return "";
 }
 
+// Grades `folders` with `jobs` of them at a time, each into out/<folder>/ as soon as it is done,
+// and says so on `progress`, one line each: in the order they finish, with how many are done and
+// how many of those did not pass. The reports come back in the order of `folders`. A grader error
+// (the reference failed, a disk full) stops the batch after the gradings under way.
+std::vector<grade_report> grade_all(const grade_request& request, const std::vector<fs::path>& folders,
+                                    const fs::path& out, unsigned jobs, std::ostream& progress) {
+    std::vector<grade_report> reports(folders.size());
+    std::atomic<std::size_t> next{0};
+    std::mutex done_mutex;
+    std::size_t done = 0, failing = 0;
+    std::exception_ptr error;
+    const auto start = std::chrono::steady_clock::now();
+    auto worker = [&] {
+        for (std::size_t k; (k = next++) < folders.size();) {
+            {
+                const std::lock_guard lock(done_mutex);
+                if (error) return;
+            }
+            try {
+                grade_request own = request;
+                const std::string name = folders[k].filename().string();
+                own.out_dir = out / name;
+                fs::create_directories(own.out_dir);
+                reports[k] = grade_or_zero(own, folders[k]);
+                write_reports(reports[k], own.out_dir);
+                const std::lock_guard lock(done_mutex);
+                ++done;
+                failing += reports[k].all_passed() ? 0 : 1;
+                const double seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                char line[160];
+                std::snprintf(line, sizeof line, "[%zu/%zu, %zu not passed, %.0f s] ", done, folders.size(),
+                              failing, seconds);
+                progress << line << name << ": " << points_text(reports[k].points()) << "/"
+                         << points_text(reports[k].max_points()) << std::endl;
+            } catch (...) {
+                const std::lock_guard lock(done_mutex);
+                if (!error) error = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (unsigned t = 0; t < std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(folders.size())));
+         ++t)
+        threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    if (error) std::rethrow_exception(error);
+    return reports;
+}
+
 } // namespace
 
 std::vector<fs::path> class_folders(const fs::path& class_dir) {
@@ -79,8 +134,8 @@ std::vector<fs::path> class_folders(const fs::path& class_dir) {
     return folders;
 }
 
-bool grade_class(grade_request request, const std::vector<fs::path>& folders, const fs::path& out,
-                 std::ostream& progress) {
+bool grade_class(const grade_request& request, const std::vector<fs::path>& folders, const fs::path& out,
+                 unsigned jobs, std::ostream& progress) {
     std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too
         for (std::size_t i = 0, n = ids.size(); i < n; ++i) ids.push_back(ids[i] + ".hidden");
@@ -91,16 +146,13 @@ bool grade_class(grade_request request, const std::vector<fs::path>& folders, co
     // class.json: the same rows for machines, with the numbers of each student's report.json.
     nlohmann::ordered_json students = nlohmann::ordered_json::array();
     md += "\n" + rule + "\n";
+    const std::vector<grade_report> reports = grade_all(request, folders, out, jobs, progress);
     bool everyone_passed = true;
-    for (const fs::path& folder : folders) {
-        const std::string name = folder.filename().string();
-        request.out_dir = out / name;
-        fs::create_directories(request.out_dir);
-        const grade_report report = grade_or_zero(request, folder);
-        write_reports(report, request.out_dir);
+    for (std::size_t k = 0; k < folders.size(); ++k) {
+        const std::string name = folders[k].filename().string();
+        const grade_report& report = reports[k];
         everyone_passed &= report.all_passed();
         const std::string total = points_text(report.points()) + "/" + points_text(report.max_points());
-        progress << name << ": " << total << '\n';
         csv += csv_field(name) + "," + points_text(report.points()) + "," + points_text(report.max_points());
         std::string shown = name; // a folder name in a table cell: its | must not end the cell
         for (std::size_t at = 0; (at = shown.find('|', at)) != std::string::npos; at += 2)

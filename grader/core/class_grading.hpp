@@ -13,11 +13,11 @@ namespace grader {
 // is no folder or holds none.
 std::vector<std::filesystem::path> class_folders(const std::filesystem::path& class_dir);
 
-// Grades each of `folders` (class_folders) into out_dir/<folder>/ and sums the class up in
-// out_dir/class.csv and out_dir/class.md, printing one line per student to `progress`. A folder
-// without the two files is graded zero, with the reason. Returns whether everyone passed
-// everything.
-bool grade_class(grade_request request, const std::vector<std::filesystem::path>& folders,
-                 const std::filesystem::path& out_dir, std::ostream& progress);
+// Grades each of `folders` (class_folders) into out_dir/<folder>/, `jobs` at a time (each confined
+// as alone), and sums the class up in out_dir/class.csv, class.json and class.md, in the order of
+// `folders`, printing one line per student to `progress` as each is done. A folder without the
+// two files is graded zero, with the reason. Returns whether everyone passed everything.
+bool grade_class(const grade_request& request, const std::vector<std::filesystem::path>& folders,
+                 const std::filesystem::path& out_dir, unsigned jobs, std::ostream& progress);
 
 } // namespace grader

@@ -3,6 +3,7 @@
 #include "checks/checks.hpp"
 #include "core/fingerprint.hpp"
 #include "core/hidden_checks.hpp"
+#include "core/scratch_name.hpp"
 #include "golden/golden_source.hpp"
 #include "model/load_model.hpp"
 
@@ -59,7 +60,7 @@ std::string reference_salt(const grade_request& request, const std::filesystem::
     return f.hex();
 }
 
-// The scratch folders ("work-PID", "building-PID") of graders that were killed before they could
+// The scratch folders ("work-PID-N", "building-PID-N") of graders that were killed before they could
 // remove them: a process of that number no longer runs.
 void remove_abandoned_scratch(const std::filesystem::path& cache_dir) {
     std::error_code error;
@@ -219,7 +220,7 @@ grade_report grade(const grade_request& request) {
                             box);
     }();
     // The children's working folders: scratch space of this run, not part of the reports.
-    const std::filesystem::path work = request.cache_dir / ("work-" + std::to_string(::getpid()));
+    const std::filesystem::path work = request.cache_dir / scratch_name("work");
     // The student's shader, copied where the children's user may read it (the submission's own
     // folder may be private to the grader's user).
     const std::filesystem::path shader = work / "submission" / shader_file;

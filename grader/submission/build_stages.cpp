@@ -1,6 +1,7 @@
 #include "submission/build_stages.hpp"
 
 #include "core/fingerprint.hpp"
+#include "core/scratch_name.hpp"
 #include "gl/shader.hpp"
 #include "submission/submission.hpp"
 
@@ -123,9 +124,9 @@ stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe
         result.ok = result.cached = true;
         return result;
     }
-    // Compiled in a folder of this process's own, so that two graders building the same source
+    // Compiled in a folder of this grading's own, so that two gradings building the same source
     // at once (a class graded in parallel) never share a half-written file.
-    const fs::path scratch = cache_dir / ("building-" + std::to_string(::getpid()));
+    const fs::path scratch = cache_dir / scratch_name("building");
     fs::remove_all(scratch);
     fs::create_directories(scratch);
     // A copy named as the student knows it, so that messages say "stages.cpp:12:5".

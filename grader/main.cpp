@@ -249,7 +249,8 @@ int main(int argc, char** argv) {
         make_out_folder(request.out_dir);
         grader::prepare_image_comparison(); // OpenImageIO loads while the submission builds
         if (!args.class_dir.empty())
-            return grader::grade_class(request, class_folders, args.out, args.jobs, std::cout) ? all_passed
+            return grader::grade_class(request, class_folders, args.out, args.jobs,
+                                       isatty(STDOUT_FILENO) != 0, std::cout) ? all_passed
                                                                                     : some_failed;
 
         const grader::grade_report report = grader::grade(request);

@@ -68,6 +68,16 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
     EXPECT_EQ(all["students"][1]["diagnosis"], "Stage 1. Static pose: not implemented yet");
     EXPECT_EQ(all["students"][2]["status"], "error");
     EXPECT_TRUE(fs::exists(dir / "out/bob/report.xml"));
+    // On a terminal (script(1) gives the grader one), a progress bar redrawn in place instead.
+    const auto on_terminal = test_support::run_program(
+        "script -qec " +
+        quoted(quoted(GRADE_PROGRAM) + " --no-hidden --class " + quoted(class_dir.string()) + " --out " +
+               quoted((dir / "out-terminal").string())) +
+        " /dev/null");
+    EXPECT_EQ(on_terminal.exit_code, 1) << on_terminal.output;
+    EXPECT_NE(on_terminal.output.find("\r\x1b[K[####################] 3/3  2 not passed"), std::string::npos)
+        << on_terminal.output;
+    EXPECT_EQ(on_terminal.output.find("alice: 100/100"), std::string::npos) << on_terminal.output;
     if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -67,12 +67,27 @@ std::string first_diagnosis(const grade_report& report) {
     return "";
 }
 
+// On a terminal, one line redrawn as each submission is done:
+// "[########............] 12/30  2 not passed  40 s, about 60 s left".
+std::string progress_bar(std::size_t done, std::size_t total, std::size_t failing, double seconds) {
+    constexpr std::size_t width = 20;
+    const std::size_t filled = total == 0 ? width : done * width / total;
+    const double left =
+        done == 0 ? 0 : seconds / static_cast<double>(done) * static_cast<double>(total - done);
+    char text[160];
+    std::snprintf(text, sizeof text, "] %zu/%zu  %zu not passed  %.0f s, about %.0f s left", done, total,
+                  failing, seconds, left);
+    return "[" + std::string(filled, '#') + std::string(width - filled, '.') + text;
+}
+
 // Grades `folders` with `jobs` of them at a time, each into out/<folder>/ as soon as it is done,
 // and says so on `progress`, one line each: in the order they finish, with how many are done and
-// how many of those did not pass. The reports come back in the order of `folders`. A grader error
-// (the reference failed, a disk full) stops the batch after the gradings under way.
+// how many of those did not pass (on a terminal, a progress bar instead). The reports come back
+// in the order of `folders`. A grader error (the reference failed, a disk full) stops the batch
+// after the gradings under way.
 std::vector<grade_report> grade_all(const grade_request& request, const std::vector<fs::path>& folders,
-                                    const fs::path& out, unsigned jobs, std::ostream& progress) {
+                                    const fs::path& out, unsigned jobs, bool terminal,
+                                    std::ostream& progress) {
     std::vector<grade_report> reports(folders.size());
     std::atomic<std::size_t> next{0};
     std::mutex done_mutex;
@@ -97,6 +112,12 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
                 failing += reports[k].all_passed() ? 0 : 1;
                 const double seconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                if (terminal) {
+                    progress << "\r\x1b[K" << progress_bar(done, folders.size(), failing, seconds)
+                             << std::flush;
+                    if (done == folders.size()) progress << '\n';
+                    continue;
+                }
                 char line[160];
                 std::snprintf(line, sizeof line, "[%zu/%zu, %zu not passed, %.0f s] ", done, folders.size(),
                               failing, seconds);
@@ -135,7 +156,7 @@ std::vector<fs::path> class_folders(const fs::path& class_dir) {
 }
 
 bool grade_class(const grade_request& request, const std::vector<fs::path>& folders, const fs::path& out,
-                 unsigned jobs, std::ostream& progress) {
+                 unsigned jobs, bool terminal, std::ostream& progress) {
     std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too
         for (std::size_t i = 0, n = ids.size(); i < n; ++i) ids.push_back(ids[i] + ".hidden");
@@ -146,7 +167,7 @@ bool grade_class(const grade_request& request, const std::vector<fs::path>& fold
     // class.json: the same rows for machines, with the numbers of each student's report.json.
     nlohmann::ordered_json students = nlohmann::ordered_json::array();
     md += "\n" + rule + "\n";
-    const std::vector<grade_report> reports = grade_all(request, folders, out, jobs, progress);
+    const std::vector<grade_report> reports = grade_all(request, folders, out, jobs, terminal, progress);
     bool everyone_passed = true;
     for (std::size_t k = 0; k < folders.size(); ++k) {
         const std::string name = folders[k].filename().string();

@@ -15,9 +15,10 @@ std::vector<std::filesystem::path> class_folders(const std::filesystem::path& cl
 
 // Grades each of `folders` (class_folders) into out_dir/<folder>/, `jobs` at a time (each confined
 // as alone), and sums the class up in out_dir/class.csv, class.json and class.md, in the order of
-// `folders`, printing one line per student to `progress` as each is done. A folder without the
+// `folders`, printing one line per student to `progress` as each is done (on a `terminal`, a
+// progress bar instead). A folder without the
 // two files is graded zero, with the reason. Returns whether everyone passed everything.
 bool grade_class(const grade_request& request, const std::vector<std::filesystem::path>& folders,
-                 const std::filesystem::path& out_dir, unsigned jobs, std::ostream& progress);
+                 const std::filesystem::path& out_dir, unsigned jobs, bool terminal, std::ostream& progress);
 
 } // namespace grader

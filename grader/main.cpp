@@ -5,6 +5,7 @@
 #include "core/class_grading.hpp"
 #include "core/grade.hpp"
 #include "core/hidden_checks.hpp"
+#include "core/fingerprint.hpp"
 #include "core/memory_reuse.hpp"
 #include "golden/golden_source.hpp"
 #include "report/console.hpp"
@@ -36,6 +37,8 @@ OUT/<folder>/, and OUT/class.csv and OUT/class.md sum up the class.
   --class DIR     grade every submission folder in DIR
   --jobs N        with --class: grade N submissions at a time, each confined as alone
                   (default: the number of cores)
+  --force         with --class: grade again the submissions whose reports in OUT were made
+                  with the same grader, config and files (skipped otherwise)
   --model DIR     grade on the model in DIR instead of the project's assets/human (for the
                   reference and the student alike; the reports say which model it was)
   --config FILE   settings over the defaults (grader/config/default.json lists them)
@@ -60,7 +63,7 @@ const char* see_help = " (grade --help lists the options)";
 
 struct arguments {
     fs::path folder, class_dir, config, model, out = "grade-report", golden, write_golden;
-    bool public_mode = false, no_hidden = false;
+    bool public_mode = false, no_hidden = false, force = false;
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
     bool colour = isatty(STDOUT_FILENO) != 0;
     bool help = false;
@@ -96,7 +99,9 @@ arguments parse(int argc, char** argv) {
                 parsed > 256)
                 throw std::invalid_argument("--jobs needs a whole number from 1 to 256, not '" + n + "'");
             a.jobs = static_cast<unsigned>(parsed);
-        } else if (arg == "--no-hidden")
+        } else if (arg == "--force")
+            a.force = true;
+        else if (arg == "--no-hidden")
             a.no_hidden = true;
         else if (arg == "--public")
             a.public_mode = true;
@@ -156,6 +161,27 @@ void stop_on_signals() {
         sigaction(s, &action, &before);
         if (before.sa_handler == SIG_IGN) sigaction(s, &before, nullptr); // nohup, a background job
     }
+}
+
+// Everything besides a submission's files that decides its grade: this grader and its runner, the
+// reference (or the golden data), the config files, the options that change the grading, the model.
+std::string settings_fingerprint(const grader::grade_request& request, const arguments& args,
+                                 const fs::path& hidden) {
+    grader::fingerprint f;
+    f.add_file("/proc/self/exe").add_file(request.recipe.runner);
+    if (request.golden)
+        f.add_file(request.golden_file);
+    else
+        f.add_file(request.recipe.reference_library_dir / "libstages.so")
+            .add_file(request.recipe.source_dir / "reference/skinning.vert");
+    if (!args.config.empty()) f.add_file(args.config);
+    if (!hidden.empty()) f.add_file(hidden);
+    f.add(args.no_hidden ? "no hidden" : "").add(request.golden ? "public" : "");
+    std::vector<fs::path> model_files;
+    for (const auto& entry : fs::directory_iterator(request.model_dir)) model_files.push_back(entry.path());
+    std::sort(model_files.begin(), model_files.end());
+    for (const fs::path& file : model_files) f.add_file(file);
+    return f.hex();
 }
 
 // Grades the reference's own two files with every answer of the reference recorded, and writes
@@ -240,6 +266,8 @@ int main(int argc, char** argv) {
                                       request.model_dir);
             request.golden_file = file.string();
         }
+        request.settings =
+            settings_fingerprint(request, args, request.config.hidden.enabled ? hidden : fs::path());
         std::vector<fs::path> class_folders;
         if (!args.class_dir.empty())
             class_folders = grader::class_folders(args.class_dir);
@@ -249,7 +277,7 @@ int main(int argc, char** argv) {
         make_out_folder(request.out_dir);
         grader::prepare_image_comparison(); // OpenImageIO loads while the submission builds
         if (!args.class_dir.empty())
-            return grader::grade_class(request, class_folders, args.out, args.jobs,
+            return grader::grade_class(request, class_folders, args.out, args.jobs, args.force,
                                        isatty(STDOUT_FILENO) != 0, std::cout) ? all_passed
                                                                                     : some_failed;
 

@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace {
 
@@ -130,6 +133,63 @@ TEST(ClassGrading, InParallelHostileSubmissionsChangeNobodyElsesResult) {
     const auto endless = nlohmann::json::parse(read_file(dir / "out-2/endless/report.json"));
     EXPECT_EQ(endless["checks"][0]["verdict"], "error");
     EXPECT_EQ(read_file(dir / "out-1/class.csv"), read_file(dir / "out-2/class.csv"));
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+// Killed halfway (SIGKILL, as a power cut would end it), a batch run again into the same folder
+// keeps what was graded with the same grader, config and files, grades the rest, and ends with
+// the reports a whole run gives; --force grades everything again.
+TEST(ClassGrading, KilledHalfwayGoesOnWhereItWas) {
+    const fs::path source = SKINNING_SOURCE_DIR;
+    const fs::path dir = fs::temp_directory_path() / ("skinning-class-resume-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const fs::path class_dir = dir / "class", out = dir / "out";
+    for (const char* student : {"a1", "a2", "a3", "a4", "a5", "a6"}) {
+        fs::create_directories(class_dir / student);
+        const bool done = std::string(student) < "a4";
+        fs::copy_file(source / (done ? "reference/stages.cpp" : "student/stages.cpp"),
+                      class_dir / student / "stages.cpp");
+        fs::copy_file(source / (done ? "reference/skinning.vert" : "shaders/skinning.vert"),
+                      class_dir / student / "skinning.vert");
+    }
+    const std::string command = quoted(GRADE_PROGRAM) + " --no-hidden --jobs 1 --class " +
+                                quoted(class_dir.string()) + " --out " + quoted(out.string());
+    // Started in the background; killed once the first submission's reports are complete.
+    const auto started =
+        test_support::run_program(command + " > " + quoted((dir / "first.log").string()) + " 2>&1 & echo $!");
+    const pid_t pid = static_cast<pid_t>(std::stol(started.output));
+    for (int k = 0; k < 600 && !fs::exists(out / "a1/.grading-key"); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    kill(pid, SIGKILL);
+    for (int k = 0; k < 100 && ::kill(pid, 0) == 0; ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_TRUE(fs::exists(out / "a1/report.json")) << read_file(dir / "first.log");
+    EXPECT_FALSE(fs::exists(out / "class.csv")) << "killed after the end: nothing to resume\n"
+                                                << read_file(dir / "first.log");
+
+    const auto again = test_support::run_program(command);
+    EXPECT_EQ(again.exit_code, 1) << again.output;
+    EXPECT_NE(again.output.find("a1: 100/100 (graded before)"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("a6: 0/100\n"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("graded before with the same grader, config and files"), std::string::npos);
+
+    const fs::path fresh = dir / "fresh";
+    const auto whole =
+        test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --class " +
+                                  quoted(class_dir.string()) + " --out " + quoted(fresh.string()));
+    EXPECT_EQ(read_file(out / "class.csv"), read_file(fresh / "class.csv"));
+    EXPECT_EQ(read_file(out / "class.json"), read_file(fresh / "class.json"));
+    for (const char* student : {"a1", "a2", "a3", "a4", "a5", "a6"})
+        EXPECT_EQ(read_file(out / student / "report.json"), read_file(fresh / student / "report.json"))
+            << student;
+
+    // Another file, another grade: a1's stages.cpp changed is graded again; --force grades all.
+    std::ofstream(class_dir / "a1/stages.cpp", std::ios::app) << "// changed\n";
+    const auto changed = test_support::run_program(command);
+    EXPECT_NE(changed.output.find("a1: 100/100\n"), std::string::npos) << changed.output;
+    EXPECT_NE(changed.output.find("a2: 100/100 (graded before)"), std::string::npos) << changed.output;
+    const auto forced = test_support::run_program(command + " --force");
+    EXPECT_EQ(forced.output.find("(graded before)"), std::string::npos) << forced.output;
     if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 #include "core/class_grading.hpp"
 
+#include "core/fingerprint.hpp"
 #include "report/json_report.hpp"
 #include "report/report_files.hpp"
 
@@ -10,6 +11,8 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -67,6 +70,36 @@ std::string first_diagnosis(const grade_report& report) {
     return "";
 }
 
+// What a submission's grade depends on: the settings and its two files. Empty when it has not
+// both (it is graded again, at no cost).
+std::string grading_key(const grade_request& request, const fs::path& folder) {
+    try {
+        const submission work = find_submission(folder);
+        return fingerprint()
+            .add(request.settings)
+            .add_file(work.stages_cpp)
+            .add_file(work.vertex_shader)
+            .hex();
+    } catch (const grader_error&) {
+        return "";
+    }
+}
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The report of an earlier grading, when it is whole (reports are written aside and renamed).
+bool reuse_report(const fs::path& file, grade_report& report) {
+    try {
+        report = from_json(read_text(file));
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 // On a terminal, one line redrawn as each submission is done:
 // "[########............] 12/30  2 not passed  40 s, about 60 s left".
 std::string progress_bar(std::size_t done, std::size_t total, std::size_t failing, double seconds) {
@@ -86,12 +119,12 @@ std::string progress_bar(std::size_t done, std::size_t total, std::size_t failin
 // in the order of `folders`. A grader error (the reference failed, a disk full) stops the batch
 // after the gradings under way.
 std::vector<grade_report> grade_all(const grade_request& request, const std::vector<fs::path>& folders,
-                                    const fs::path& out, unsigned jobs, bool terminal,
+                                    const fs::path& out, unsigned jobs, bool force, bool terminal,
                                     std::ostream& progress) {
     std::vector<grade_report> reports(folders.size());
     std::atomic<std::size_t> next{0};
     std::mutex done_mutex;
-    std::size_t done = 0, failing = 0;
+    std::size_t done = 0, failing = 0, reused_count = 0;
     std::exception_ptr error;
     const auto start = std::chrono::steady_clock::now();
     auto worker = [&] {
@@ -105,9 +138,18 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
                 const std::string name = folders[k].filename().string();
                 own.out_dir = out / name;
                 fs::create_directories(own.out_dir);
-                reports[k] = grade_or_zero(own, folders[k]);
-                write_reports(reports[k], own.out_dir);
+                // Written after the reports: a batch stopped in between grades this one again.
+                const fs::path key_file = own.out_dir / ".grading-key";
+                const std::string key = grading_key(request, folders[k]);
+                const bool reused = !force && !key.empty() && read_text(key_file) == key &&
+                                    reuse_report(own.out_dir / "report.json", reports[k]);
+                if (!reused) {
+                    reports[k] = grade_or_zero(own, folders[k]);
+                    write_reports(reports[k], own.out_dir);
+                    if (!key.empty()) write_file(key_file, key);
+                }
                 const std::lock_guard lock(done_mutex);
+                reused_count += reused ? 1 : 0;
                 ++done;
                 failing += reports[k].all_passed() ? 0 : 1;
                 const double seconds =
@@ -122,7 +164,8 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
                 std::snprintf(line, sizeof line, "[%zu/%zu, %zu not passed, %.0f s] ", done, folders.size(),
                               failing, seconds);
                 progress << line << name << ": " << points_text(reports[k].points()) << "/"
-                         << points_text(reports[k].max_points()) << std::endl;
+                         << points_text(reports[k].max_points()) << (reused ? " (graded before)" : "")
+                         << std::endl;
             } catch (...) {
                 const std::lock_guard lock(done_mutex);
                 if (!error) error = std::current_exception();
@@ -135,6 +178,10 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
         threads.emplace_back(worker);
     for (std::thread& t : threads) t.join();
     if (error) std::rethrow_exception(error);
+    if (reused_count > 0)
+        progress << reused_count << " of " << folders.size()
+                 << " graded before with the same grader, config and files: their reports were kept (--force "
+                    "grades them again)\n";
     return reports;
 }
 
@@ -156,7 +203,7 @@ std::vector<fs::path> class_folders(const fs::path& class_dir) {
 }
 
 bool grade_class(const grade_request& request, const std::vector<fs::path>& folders, const fs::path& out,
-                 unsigned jobs, bool terminal, std::ostream& progress) {
+                 unsigned jobs, bool force, bool terminal, std::ostream& progress) {
     std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too
         for (std::size_t i = 0, n = ids.size(); i < n; ++i) ids.push_back(ids[i] + ".hidden");
@@ -167,7 +214,8 @@ bool grade_class(const grade_request& request, const std::vector<fs::path>& fold
     // class.json: the same rows for machines, with the numbers of each student's report.json.
     nlohmann::ordered_json students = nlohmann::ordered_json::array();
     md += "\n" + rule + "\n";
-    const std::vector<grade_report> reports = grade_all(request, folders, out, jobs, terminal, progress);
+    const std::vector<grade_report> reports =
+        grade_all(request, folders, out, jobs, force, terminal, progress);
     bool everyone_passed = true;
     for (std::size_t k = 0; k < folders.size(); ++k) {
         const std::string name = folders[k].filename().string();

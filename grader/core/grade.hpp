@@ -27,6 +27,10 @@ struct grade_request {
     std::string golden_file; // its name, for messages
     // When set, every answer the reference gives is recorded here (grade --write-golden).
     golden_data* record = nullptr;
+    // A fingerprint of everything besides the submission's two files that decides its grade (the
+    // grader, its config, the model, the reference or golden data): a class graded again skips a
+    // submission whose reports were made with the same (core/class_grading.hpp).
+    std::string settings;
 };
 
 // Throws grader_error when the grader itself cannot run (the reference fails, files are missing).

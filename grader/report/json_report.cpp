@@ -6,8 +6,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
 
 namespace grader {
 
@@ -92,6 +93,31 @@ std::string to_json(const grade_report& report) {
     j["protections"] = text_list(report.protections);
     // The text is already valid UTF-8; `replace` only makes sure dump can never throw on it.
     return j.dump(2, ' ', false, json::error_handler_t::replace) + '\n';
+}
+
+grade_report from_json(const std::string& text) {
+    const json j = json::parse(text);
+    if (j.value("schema", "") != json_report_schema) throw std::runtime_error("not a report of this grader");
+    grade_report r;
+    r.submission = j.value("submission", "");
+    r.mode = j.value("mode", "reference");
+    for (const json& c : j.at("checks")) {
+        check_result check;
+        check.id = c.at("id").get<std::string>();
+        check.title = c.at("title").get<std::string>();
+        check.points = c.at("points").is_number() ? c.at("points").get<double>() : 0.0;
+        check.max_points = c.at("max_points").is_number() ? c.at("max_points").get<double>() : 0.0;
+        const std::string word = c.at("verdict").get<std::string>();
+        check.outcome = verdict::error;
+        for (verdict v : {verdict::pass, verdict::fail, verdict::not_implemented, verdict::error})
+            if (word == to_string(v)) check.outcome = v;
+        check.diagnosis = c.at("diagnosis").get<std::string>();
+        check.details = c.at("details").get<std::vector<std::string>>();
+        check.notes = c.at("notes").get<std::vector<std::string>>();
+        check.hidden = c.value("visibility", "public") == "hidden";
+        r.checks.push_back(std::move(check));
+    }
+    return r;
 }
 
 } // namespace grader

@@ -14,4 +14,9 @@ inline constexpr const char* json_report_schema = "skinning-grader-report/1";
 // report. Whole numbers of points print as integers ("20", not "20.0").
 std::string to_json(const grade_report& report);
 
+// The checks and points of a report.json written by to_json, read back (a class graded again
+// reuses the reports of submissions it graded before). Throws std::runtime_error when the text is
+// not such a report.
+grade_report from_json(const std::string& text);
+
 } // namespace grader

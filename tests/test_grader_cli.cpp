@@ -167,7 +167,8 @@ TEST_F(GraderMisuse, OptionWithoutItsValue) {
                    {"--config needs a value", "'--no-colour'"});
     expect_refused({folder_.string(), "--out", ""}, bad_usage, {"--out needs a value"});
     for (const char* jobs : {"0", "-1", "two", "2.5", "1000"})
-        expect_refused({"--class", dir_.string(), "--jobs", jobs}, bad_usage, {"--jobs needs a whole number from 1"});
+        expect_refused({"--class", dir_.string(), "--jobs", jobs}, bad_usage,
+                       {"--jobs needs a whole number from 1"});
 }
 
 TEST_F(GraderMisuse, TwoFoldersOrAFolderAndAClass) {
@@ -500,7 +501,9 @@ TEST(StoppedRun, KilledAtAnyMomentLeavesEachReportWholeOrAbsent) {
     const fs::path dir = fresh_dir("killed");
     for (const char* student : {"ann", "ben"}) reference_submission(dir / "class" / student);
     const fs::path out = dir / "out";
-    const std::vector<std::string> arguments{"--class", (dir / "class").string(), "--out", out.string()};
+    // --force: each run grades again (a rerun would keep the reports of the earlier one).
+    const std::vector<std::string> arguments{"--class", (dir / "class").string(), "--out", out.string(),
+                                             "--force"};
 
     // One whole run: the files every later run writes again, byte for byte (grading is
     // deterministic), and whole by construction.

@@ -149,6 +149,17 @@ void expect_the_same_in_public_mode(const fs::path& folder, const fs::path& dir,
     EXPECT_EQ(g.report.value("mode", ""), "public") << g.output;
     json a = with_reference.report, b = g.report;
     a.erase("mode"), b.erase("mode");
+    // A check that ran into its time limit in one grading may just finish in the other, as the
+    // machine's load goes (endless_loop_in_shader's images, which llvmpipe's loop cap ends at
+    // about the limit): that says nothing of the mode, so such a check is left out of both.
+    auto timed_out = [](const json& c) {
+        return c["diagnosis"].get<std::string>().rfind("timed out", 0) == 0;
+    };
+    for (std::size_t i = 0; i < a["checks"].size() && i < b["checks"].size(); ++i)
+        if (timed_out(a["checks"][i]) || timed_out(b["checks"][i])) {
+            a["checks"][i] = b["checks"][i] = json{{"id", a["checks"][i]["id"]}, {"left out", "timed out"}};
+            a["points"] = b["points"] = a["passed"] = b["passed"] = nullptr;
+        }
     EXPECT_EQ(a.dump(1), b.dump(1)) << "public mode graded otherwise than the reference";
 }
 

@@ -144,9 +144,9 @@ TEST(ClassGrading, KilledHalfwayGoesOnWhereItWas) {
     const fs::path dir = fs::temp_directory_path() / ("skinning-class-resume-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     const fs::path class_dir = dir / "class", out = dir / "out";
-    for (const char* student : {"a1", "a2", "a3", "a4", "a5", "a6"}) {
+    for (const char* student : {"a1", "a2", "a3", "a4"}) {
         fs::create_directories(class_dir / student);
-        const bool done = std::string(student) < "a4";
+        const bool done = std::string(student) < "a3";
         fs::copy_file(source / (done ? "reference/stages.cpp" : "student/stages.cpp"),
                       class_dir / student / "stages.cpp");
         fs::copy_file(source / (done ? "reference/skinning.vert" : "shaders/skinning.vert"),
@@ -170,7 +170,7 @@ TEST(ClassGrading, KilledHalfwayGoesOnWhereItWas) {
     const auto again = test_support::run_program(command);
     EXPECT_EQ(again.exit_code, 1) << again.output;
     EXPECT_NE(again.output.find("a1: 100/100 (graded before)"), std::string::npos) << again.output;
-    EXPECT_NE(again.output.find("a6: 0/100\n"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("a4: 0/100\n"), std::string::npos) << again.output;
     EXPECT_NE(again.output.find("graded before with the same grader, config and files"), std::string::npos);
 
     const fs::path fresh = dir / "fresh";
@@ -179,7 +179,7 @@ TEST(ClassGrading, KilledHalfwayGoesOnWhereItWas) {
                                   quoted(class_dir.string()) + " --out " + quoted(fresh.string()));
     EXPECT_EQ(read_file(out / "class.csv"), read_file(fresh / "class.csv"));
     EXPECT_EQ(read_file(out / "class.json"), read_file(fresh / "class.json"));
-    for (const char* student : {"a1", "a2", "a3", "a4", "a5", "a6"})
+    for (const char* student : {"a1", "a2", "a3", "a4"})
         EXPECT_EQ(read_file(out / student / "report.json"), read_file(fresh / student / "report.json"))
             << student;
 

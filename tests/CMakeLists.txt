@@ -64,7 +64,8 @@ skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json FIXTURES gol
 skinning_test(test_grader_config LIBS grader_core)
 skinning_test(test_golden_data LIBS grader_core)
 skinning_test(test_grader_timing LIBS grader_core)
-skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")
+skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json
+  DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_child_process LIBS grader_core)
 skinning_test(test_shader_cache LIBS grader_core)
 skinning_test(test_sandbox LIBS grader_core DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>")

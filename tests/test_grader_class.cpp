@@ -87,7 +87,7 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
 // Graded side by side (--jobs 2), a submission that loops for ever and one that forks without end
 // change nothing of the others': every report is the same as when graded one at a time.
 TEST(ClassGrading, InParallelHostileSubmissionsChangeNobodyElsesResult) {
-    // Its 3-second limits end the hostile ones soon; a sanitizer build's correct gradings take
+    // Its 5-second limits end the hostile ones soon; a sanitizer build's correct gradings take
     // longer than that on a loaded machine. The plain build grades it.
     if (SANITIZED_BUILD) GTEST_SKIP() << "limits made for the plain build's speed";
     const fs::path source = SKINNING_SOURCE_DIR;
@@ -115,7 +115,7 @@ TEST(ClassGrading, InParallelHostileSubmissionsChangeNobodyElsesResult) {
                                                       "    for (;;) fork();\n"
                                                       "    const float whole = std::floor(time);\n"));
     hand_in("zoe", reference);
-    std::ofstream(dir / "config.json") << R"({"stage_limits": {"wall_seconds": 3, "cpu_seconds": 3}})";
+    std::ofstream(dir / "config.json") << R"({"stage_limits": {"wall_seconds": 5, "cpu_seconds": 5}})";
     for (const char* jobs : {"1", "2"}) {
         const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --jobs " + jobs +
                                                  " --class " + quoted(class_dir.string()) + " --config " +

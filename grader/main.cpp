@@ -177,11 +177,7 @@ std::string settings_fingerprint(const grader::grade_request& request, const arg
     if (!args.config.empty()) f.add_file(args.config);
     if (!hidden.empty()) f.add_file(hidden);
     f.add(args.no_hidden ? "no hidden" : "").add(request.golden ? "public" : "");
-    std::vector<fs::path> model_files;
-    for (const auto& entry : fs::directory_iterator(request.model_dir)) model_files.push_back(entry.path());
-    std::sort(model_files.begin(), model_files.end());
-    for (const fs::path& file : model_files) f.add_file(file);
-    return f.hex();
+    return f.add_folder(request.model_dir).hex();
 }
 
 // Grades the reference's own two files with every answer of the reference recorded, and writes

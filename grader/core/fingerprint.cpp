@@ -2,10 +2,12 @@
 
 #include <xxhash.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <vector>
 
 namespace grader {
 
@@ -25,6 +27,15 @@ fingerprint& fingerprint::add_file(const std::filesystem::path& file) {
     while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0)
         XXH3_64bits_update(state.get(), buffer.data(), static_cast<std::size_t>(in.gcount()));
     hash_ = XXH3_64bits_digest(state.get());
+    return *this;
+}
+
+fingerprint& fingerprint::add_folder(const std::filesystem::path& dir) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.is_regular_file()) files.push_back(entry.path());
+    std::sort(files.begin(), files.end()); // the same name on every file system
+    for (const auto& file : files) add_file(file);
     return *this;
 }
 

@@ -56,7 +56,7 @@ std::string reference_salt(const grade_request& request, const std::filesystem::
     for (const char* file : {"reference/skinning.vert", "shaders/shading.frag", "shaders/lines.vert",
                              "shaders/lines.frag", "grader/shaders/uniform_probe.vert"})
         f.add_file(request.recipe.source_dir / file);
-    for (const auto& entry : std::filesystem::directory_iterator(model_dir)) f.add_file(entry.path());
+    f.add_folder(model_dir);
     return f.hex();
 }
 

@@ -13,17 +13,6 @@ namespace {
 
 using json = nlohmann::json;
 
-// The model's files, in a stable order: its bytes decide every answer.
-std::string model_fingerprint(const std::filesystem::path& dir) {
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        if (entry.is_regular_file()) files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    fingerprint f;
-    for (const auto& file : files) f.add_file(file);
-    return f.hex();
-}
-
 json questions(const grader_config& config) {
     return {
         {"times", config.times}, {"image_times", config.image_times}, {"random_poses", config.random_poses},
@@ -34,7 +23,7 @@ json model_json(const model_summary& model, const std::filesystem::path& model_d
     return {{"bones", model.bones},
             {"poses", model.poses},
             {"vertices", model.vertices},
-            {"files", model_fingerprint(model_dir)}};
+            {"files", fingerprint().add_folder(model_dir).hex()}};
 }
 
 } // namespace

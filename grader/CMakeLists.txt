@@ -81,18 +81,22 @@ add_library(grader_messages STATIC
 )
 target_include_directories(grader_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# What a grading finds (core/report.hpp): written by the checks, read by the report writers.
+add_library(grader_report_model STATIC core/report.cpp)
+target_include_directories(grader_report_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_report_model PUBLIC grader_messages)
+
 add_subdirectory(report)
 
+# Everything below the top layer (grading/): the layers base, runner, sandbox, submission, core,
+# images, checks, golden and intake, in the order in which they may include each other
+# (tests/test_layers.cpp holds it).
 add_library(grader_core STATIC
-  core/class_grading.cpp
+  base/fingerprint.cpp
   core/config.cpp
-  core/fingerprint.cpp
-  core/grade.cpp
-  core/hidden_checks.cpp
   core/shader_cache.cpp
   core/task_runner.cpp
   checks/compare.cpp
-  report/report_files.cpp
   checks/context.cpp
   images/image_plugin.cpp
   images/image_service_client.cpp
@@ -119,7 +123,7 @@ add_library(grader_core STATIC
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 # skinning_gl for reading shaders and writing images; the stage functions are never linked here.
-target_link_libraries(grader_core PUBLIC grader_report skinning_gl nlohmann_json::nlohmann_json
+target_link_libraries(grader_core PUBLIC grader_report_model skinning_gl nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::XXHASH PkgConfig::ARCHIVE)
 
 # The image comparison (images/frame_compare.hpp), in two forms: the image service, which keeps
@@ -136,8 +140,17 @@ target_link_libraries(grader_image_service PRIVATE grader_frame_compare)
 target_compile_definitions(grader_core PRIVATE GRADER_IMAGE_PLUGIN="$<TARGET_FILE:grader_images>"
   GRADER_IMAGE_SERVICE="$<TARGET_FILE:grader_image_service>")
 
+# The top layer: what drives a grading (one submission, its hidden checks, a class) and writes its
+# reports, above both the checks and the report writers.
+add_library(grader_grading STATIC
+  grading/class_grading.cpp
+  grading/grade.cpp
+  grading/hidden_checks.cpp
+)
+target_link_libraries(grader_grading PUBLIC grader_core grader_report)
+
 add_executable(grade main.cpp)
-target_link_libraries(grade PRIVATE grader_core)
+target_link_libraries(grade PRIVATE grader_grading)
 target_compile_definitions(grade PRIVATE GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt"
   GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 # The grader runs these: build them with it.

@@ -1,11 +1,11 @@
 // grade: grades a submission of the skeletal-animation practice against the reference.
 // See grader/README.md for the flags, the config, the reports and the exit codes.
 
-#include "core/class_grading.hpp"
-#include "core/fingerprint.hpp"
-#include "core/grade.hpp"
-#include "core/hidden_checks.hpp"
-#include "core/memory_reuse.hpp"
+#include "grading/class_grading.hpp"
+#include "base/fingerprint.hpp"
+#include "grading/grade.hpp"
+#include "grading/hidden_checks.hpp"
+#include "base/memory_reuse.hpp"
 #include "golden/golden_source.hpp"
 #include "images/image_plugin.hpp"
 #include "intake/class_input.hpp"

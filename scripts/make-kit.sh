@@ -61,7 +61,7 @@ trap 'rm -rf "$scratch"' EXIT
 left_out() { # PATH: told to leave it out, or the instructor's data for the hidden checks
   local pattern
   # Any file named *hidden* but the grader's code: grader/config/hidden.json holds the hidden checks'
-  # inputs and seed; grader/core/hidden_checks.cpp only reads them, and the kit's grader needs it.
+  # inputs and seed; grader/grading/hidden_checks.cpp only reads them, and the kit's grader needs it.
   case "${1,,}" in
   *.cpp | *.hpp) ;;
   *hidden*) return 0 ;;

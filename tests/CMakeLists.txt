@@ -61,6 +61,7 @@ skinning_test(test_loader LIBS skinning_core GTest::gmock)
 skinning_test(test_human_assets LIBS make_human_lib skinning_core)
 skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)
 skinning_test(test_messages LIBS grader_messages)
+skinning_test(test_layers)
 skinning_test(test_platform_results LIBS grader_report nlohmann_json::nlohmann_json)
 # SANITIZED_BUILD: the second model's gradings are left out under the sanitizers (see the test).
 skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json FIXTURES golden

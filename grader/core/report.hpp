@@ -56,7 +56,7 @@ struct check_result {
     // What the grader saw that is not a fault, whatever the verdict: which of the choices the
     // slides leave open the student took ("easing: smootherstep", "pose rate: 2 poses per time unit").
     std::vector<std::string> notes{};
-    // An instructor's check on inputs the student kit never sees (core/hidden_checks.hpp).
+    // An instructor's check on inputs the student kit never sees (grading/hidden_checks.hpp).
     bool hidden = false;
     std::vector<worst_case> worst{};     // stages 1 and 3, when they fail: at most 5
     std::vector<frame_picture> frames{}; // the images check

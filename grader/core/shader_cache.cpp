@@ -1,6 +1,6 @@
 #include "core/shader_cache.hpp"
 
-#include "core/replace_file.hpp"
+#include "base/replace_file.hpp"
 
 #include <cerrno>
 #include <fcntl.h>

@@ -1,7 +1,7 @@
 #include "core/task_runner.hpp"
 
-#include "core/fingerprint.hpp"
-#include "core/replace_file.hpp"
+#include "base/fingerprint.hpp"
+#include "base/replace_file.hpp"
 #include "messages/translate.hpp"
 #include "runner/wire.hpp"
 

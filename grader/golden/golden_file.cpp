@@ -1,7 +1,7 @@
 #include "golden/golden_file.hpp"
 
-#include "core/fingerprint.hpp"
-#include "core/replace_file.hpp"
+#include "base/fingerprint.hpp"
+#include "base/replace_file.hpp"
 #include "messages/translate.hpp"
 #include "model/byte_writer.hpp"
 #include "runner/wire.hpp"

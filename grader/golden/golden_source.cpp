@@ -1,6 +1,6 @@
 #include "golden/golden_source.hpp"
 
-#include "core/fingerprint.hpp"
+#include "base/fingerprint.hpp"
 #include "messages/translate.hpp"
 #include "submission/submission.hpp"
 

@@ -1,6 +1,6 @@
 #include "images/frame_compare.hpp"
 
-#include "core/replace_file.hpp"
+#include "base/replace_file.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

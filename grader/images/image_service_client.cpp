@@ -1,6 +1,6 @@
 #include "images/image_service_client.hpp"
 
-#include "core/fingerprint.hpp"
+#include "base/fingerprint.hpp"
 #include "images/image_service.hpp"
 
 #include <atomic>

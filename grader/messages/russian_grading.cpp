@@ -1,7 +1,7 @@
 // The Russian messages of grading itself: core/, submission/, sandbox/, intake/, golden/, images/, runner/
 // and main.cpp. See messages/catalog.hpp for how to translate.
 //
-// The stages' titles and "not implemented yet", which core/grade.cpp says too, are the checks'
+// The stages' titles and "not implemented yet", which grading/grade.cpp says too, are the checks'
 // (russian_static_checks.cpp, russian_animation_checks.cpp): a message has one translation. The
 // runner (runner/) runs in the child process, which knows no report language: its fixed words are
 // translated where the grader receives them (core/task_runner.cpp).
@@ -12,7 +12,7 @@ namespace grader {
 namespace {
 
 constexpr translation entries[] = {
-    // core/grade.cpp, core/hidden_checks.cpp: grading one submission
+    // grading/grade.cpp, grading/hidden_checks.cpp: grading one submission
     {"stages.cpp does not compile", "stages.cpp не компилируется"},
     {"with other inputs (seed {0})", "на других входных данных (зерно {0})"},
     {"on {0}", "на модели {0}"},
@@ -143,7 +143,7 @@ constexpr translation entries[] = {
     {"{0}: not a file or a folder, left out", "{0}: не файл и не папка, пропущено"},
     {"{0}: {1}, not unpacked", "{0}: {1} — не распаковано"},
 
-    // core/class_grading.cpp: grading a class
+    // grading/class_grading.cpp: grading a class
     {"Submission", "Сданная работа"},
     {"{0}/{1}  {2} not passed  {3} s, about {4} s left",
      "{0}/{1}  не прошли: {2}  {3} с, осталось около {4} с"},

@@ -6,7 +6,6 @@
 find_package(nlohmann_json 3 REQUIRED GLOBAL)
 
 add_library(grader_report STATIC
-  ../core/report.cpp
   check_text.cpp
   class_tables.cpp
   classroom_results.cpp
@@ -18,8 +17,9 @@ add_library(grader_report STATIC
   junit_report.cpp
   markdown_report.cpp
   prairielearn_results.cpp
+  report_files.cpp
 )
 # The grader folder, named from here rather than from PROJECT_SOURCE_DIR so that the library also
 # builds inside a project of its own.
 target_include_directories(grader_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(grader_report PUBLIC grader_messages PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(grader_report PUBLIC grader_report_model PRIVATE nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 #include "report/html_report.hpp"
 
-#include "core/replace_file.hpp"
+#include "base/replace_file.hpp"
 #include "messages/language.hpp"
 #include "messages/translate.hpp"
 #include "report/check_text.hpp"

@@ -1,6 +1,6 @@
 #include "report/prairielearn_results.hpp"
 
-#include "core/replace_file.hpp"
+#include "base/replace_file.hpp"
 #include "messages/translate.hpp"
 #include "report/check_text.hpp"
 #include "report/display_text.hpp"

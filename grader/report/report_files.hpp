@@ -1,8 +1,8 @@
 #pragma once
 // The report files of one graded submission: report.json, report.xml (JUnit), report.md, each
-// written aside and renamed into place (core/replace_file.hpp).
+// written aside and renamed into place (base/replace_file.hpp).
 
-#include "core/replace_file.hpp"
+#include "base/replace_file.hpp"
 #include "core/report.hpp"
 
 #include <filesystem>

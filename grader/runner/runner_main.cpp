@@ -4,7 +4,7 @@
 // The stage functions come from libstages.so: the grader puts the student's own first on
 // LD_LIBRARY_PATH.
 
-#include "core/memory_reuse.hpp"
+#include "base/memory_reuse.hpp"
 #include "runner/protocol.hpp"
 #include "runner/tasks.hpp"
 #include "runner/wire.hpp"

@@ -1,7 +1,7 @@
 #include "submission/build_stages.hpp"
 
-#include "core/fingerprint.hpp"
-#include "core/scratch_name.hpp"
+#include "base/fingerprint.hpp"
+#include "base/scratch_name.hpp"
 #include "gl/shader.hpp"
 #include "messages/translate.hpp"
 #include "submission/submission.hpp"

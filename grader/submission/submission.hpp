@@ -2,17 +2,13 @@
 // A submission: the two files a student edits, found in a folder. Anything else in the folder is
 // listed and ignored, never built.
 
+#include "base/grader_error.hpp"
+
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace grader {
-
-// The grader cannot run at all: bad arguments, missing files, a broken config or build.
-struct grader_error : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 inline constexpr const char* stages_file = "stages.cpp";
 inline constexpr const char* shader_file = "skinning.vert";

@@ -23,7 +23,7 @@ cd "$kit"
 # By name. reference-renders/ is the one exception: the reference's pictures, which students are
 # meant to see (PNG files only, checked below). *hidden* is the instructor's data for the hidden
 # checks (grader/config/hidden.json: their inputs and seed); the grader's code that reads it
-# (grader/core/hidden_checks.cpp) is part of the kit's grader.
+# (grader/grading/hidden_checks.cpp) is part of the kit's grader.
 while IFS= read -r -d '' path; do
   violation "${path#./}: named like the solution or the hidden checks (reference*, mutants*, written_apart, *hidden*)"
 done < <(find . -mindepth 1 \( -path ./reference-renders -prune \) -o \( -iname 'reference*' -o \

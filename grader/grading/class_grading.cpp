@@ -1,6 +1,6 @@
-#include "core/class_grading.hpp"
+#include "grading/class_grading.hpp"
 
-#include "core/fingerprint.hpp"
+#include "base/fingerprint.hpp"
 #include "intake/gather.hpp"
 #include "messages/translate.hpp"
 #include "report/class_tables.hpp"

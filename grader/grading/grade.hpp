@@ -29,7 +29,7 @@ struct grade_request {
     golden_data* record = nullptr;
     // A fingerprint of everything besides the submission's two files that decides its grade (the
     // grader, its config, the model, the reference or golden data): a class graded again skips a
-    // submission whose reports were made with the same (core/class_grading.hpp).
+    // submission whose reports were made with the same (grading/class_grading.hpp).
     std::string settings;
 };
 

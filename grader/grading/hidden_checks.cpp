@@ -1,4 +1,4 @@
-#include "core/hidden_checks.hpp"
+#include "grading/hidden_checks.hpp"
 
 #include "messages/translate.hpp"
 #include "model/load_model.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Grading a whole class: every folder in a folder is one student's submission.
 
-#include "core/grade.hpp"
+#include "grading/grade.hpp"
 #include "intake/class_layout.hpp"
 #include "report/class_tables.hpp"
 

@@ -2,7 +2,7 @@
 // Names of the grader's scratch folders in its cache ("work-<pid>-<n>", "building-<pid>-<n>"):
 // unique among the gradings one process runs at once (grade --class --jobs), and carrying the
 // process id, by which a later grader knows a folder whose grader was killed
-// (remove_abandoned_scratch in core/grade.cpp).
+// (remove_abandoned_scratch in grading/grade.cpp).
 
 #include <atomic>
 #include <string>

@@ -3,7 +3,7 @@
 // not leave a half-written report that looks complete) and the reference's cached replies.
 // Header-only, so that the image plugin (images/frame_compare.cpp) writes its PNG files the same way.
 
-#include "submission/submission.hpp"
+#include "base/grader_error.hpp"
 
 #include <atomic>
 #include <cerrno>

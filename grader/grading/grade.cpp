@@ -1,9 +1,9 @@
-#include "core/grade.hpp"
+#include "grading/grade.hpp"
 
 #include "checks/checks.hpp"
-#include "core/fingerprint.hpp"
-#include "core/hidden_checks.hpp"
-#include "core/scratch_name.hpp"
+#include "base/fingerprint.hpp"
+#include "grading/hidden_checks.hpp"
+#include "base/scratch_name.hpp"
 #include "golden/golden_source.hpp"
 #include "messages/translate.hpp"
 #include "model/load_model.hpp"

@@ -109,6 +109,7 @@ add_library(grader_core STATIC
   intake/archive.cpp
   intake/class_input.cpp
   intake/class_layout.cpp
+  intake/entry_name.cpp
   intake/gather.cpp
   runner/wire.cpp
   sandbox/child_process.cpp

@@ -40,7 +40,35 @@ std::string canvas_original_name(const std::string& file) {
     return std::regex_match(file, m, renamed) ? m[1].str() + m[2].str() : file;
 }
 
-class_listing list_class(const fs::path& class_dir, const fs::path& out) {
+namespace {
+
+// Whose a name in the class folder is, as the platforms name them: their entry without sources,
+// and what the file is called in their submission (a platform's flat file).
+struct owner {
+    class_entry student;
+    std::string as;
+};
+
+std::optional<owner> owner_of(const fs::path& item, bool folder) {
+    const std::string name = item.filename().string();
+    if (const auto m = moodle_name(name, folder))
+        return owner{{m->name + "_" + m->id, m->name, m->id, "moodle", false, {}, {}}, m->file};
+    if (const auto c = folder ? std::nullopt : canvas_name(name))
+        return owner{
+            {(c->name.empty() ? "" : c->name + "_") + c->id, c->name, c->id, "canvas", c->late, {}, {}},
+            canvas_original_name(c->file)};
+    if (folder) return owner{{name, name, "", "folder", false, {}, {}}, ""};
+    if (is_archive_name(item)) {
+        const std::string stem = archive_stem(item);
+        return owner{{stem, stem, "", "archive", false, {}, {}}, ""};
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+class_listing list_class(const fs::path& class_dir, const fs::path& out,
+                         const std::vector<entry_problem>& refused) {
     std::error_code error;
     if (!fs::exists(class_dir, error))
         throw grader_error(tr("--class {0}: no such folder", {class_dir.string()}));
@@ -48,11 +76,12 @@ class_listing list_class(const fs::path& class_dir, const fs::path& out) {
         throw grader_error(tr("--class {0}: not a folder or an archive", {class_dir.string()}));
     std::map<std::string, class_entry> by_key;
     class_listing listing;
-    auto add = [&](std::string key, class_entry fields, class_source source) {
-        class_entry& e = by_key[key];
-        if (e.key.empty()) e = std::move(fields), e.key = std::move(key);
-        e.late = e.late || fields.late;
-        e.sources.push_back(std::move(source));
+    auto student = [&](owner o) -> class_entry& {
+        const bool late = o.student.late;
+        class_entry& e = by_key[o.student.key];
+        if (e.key.empty()) e = std::move(o.student);
+        e.late = e.late || late;
+        return e;
     };
     for (const auto& item : fs::directory_iterator(class_dir)) {
         const std::string name = item.path().filename().string();
@@ -63,22 +92,22 @@ class_listing list_class(const fs::path& class_dir, const fs::path& out) {
             listing.ignored.push_back(tr("{0} (not a file or a folder)", {name}));
             continue;
         }
-        if (const auto m = moodle_name(name, folder)) {
-            add(m->name + "_" + m->id, {"", m->name, m->id, "moodle", false, {}}, {item.path(), m->file});
-        } else if (const auto c = folder ? std::nullopt : canvas_name(name)) {
-            add((c->name.empty() ? "" : c->name + "_") + c->id, {"", c->name, c->id, "canvas", c->late, {}},
-                {item.path(), canvas_original_name(c->file)});
-        } else if (folder) {
-            add(name, {"", name, "", "folder", false, {}}, {item.path(), ""});
-        } else if (is_archive_name(item.path())) {
-            const std::string stem = archive_stem(item.path());
-            add(stem, {"", stem, "", "archive", false, {}}, {item.path(), ""});
+        if (std::optional<owner> o = owner_of(item.path(), folder)) {
+            const std::string as = o->as;
+            student(std::move(*o)).sources.push_back({item.path(), as});
         } else {
             listing.ignored.push_back(
                 tr("{0} (a file of nobody's: not an archive, nor named as Moodle or Canvas "
                    "name a student's file)",
                    {name}));
         }
+    }
+    for (const entry_problem& p : refused) {
+        const std::string problem = tr("the class's download: {0}", {p.problem});
+        if (std::optional<owner> o = p.top.empty() ? std::nullopt : owner_of(class_dir / p.top, p.top_folder))
+            student(std::move(*o)).problems.push_back(problem);
+        else
+            listing.ignored.push_back(problem);
     }
     for (auto& [key, e] : by_key) {
         std::sort(e.sources.begin(), e.sources.end(),

@@ -4,6 +4,8 @@
 // student and their participant number) or Canvas's "Download Submissions" (flat files named after
 // the student, their user id and the file's id). Names only: nothing is read or unpacked here.
 
+#include "intake/archive.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -44,6 +46,7 @@ struct class_entry {
     std::string platform; // "folder", "archive", "moodle" or "canvas"
     bool late = false;
     std::vector<class_source> sources; // sorted
+    std::vector<std::string> problems; // their entries of the class's download that were not unpacked
 };
 
 struct class_listing {
@@ -52,7 +55,11 @@ struct class_listing {
 };
 
 // Every student's entry in `class_dir`, sorted by key; `out` (the reports' folder) is left out
-// when it lies inside. Throws grader_error when `class_dir` is no folder or holds no submission.
-class_listing list_class(const std::filesystem::path& class_dir, const std::filesystem::path& out = {});
+// when it lies inside. `refused`, the entries of a class's download that were not unpacked into
+// `class_dir` (unpack_download), go to their students' `problems`, a student of theirs alone
+// getting an entry without sources; one that is nobody's is listed as ignored. Throws grader_error
+// when `class_dir` is no folder or holds no submission.
+class_listing list_class(const std::filesystem::path& class_dir, const std::filesystem::path& out = {},
+                         const std::vector<entry_problem>& refused = {});
 
 } // namespace grader

@@ -89,6 +89,11 @@ struct gatherer {
 
 gathered gather_submission(const class_entry& entry, const fs::path& work, const unpack_limits& limits) {
     std::error_code error;
+    if (!entry.problems.empty()) { // part of it was not unpacked: graded, the rest would be a wrong grade
+        std::string problem;
+        for (const std::string& p : entry.problems) problem += (problem.empty() ? "" : "; ") + p;
+        return {work, {}, problem};
+    }
     if (entry.sources.size() == 1 && entry.sources[0].as.empty() &&
         fs::is_directory(entry.sources[0].path, error) && !holds_archive(entry.sources[0].path))
         return {entry.sources[0].path, {}, ""};

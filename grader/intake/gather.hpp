@@ -17,8 +17,9 @@ struct gathered {
     std::string problem;            // an archive that cannot be unpacked: nothing is graded
 };
 
-// A single plain folder that holds no archive is graded where it is. Anything else is gathered
-// into `work` (removed first when it is there: a folder the grader made before): folders copied
+// An entry with problems (its part of a class's download not unpacked) gets them as its problem,
+// and nothing is gathered. A single plain folder that holds no archive is graded where it is. Anything else
+// is gathered into `work` (removed first when it is there: a folder the grader made before): folders copied
 // (regular files only), a platform's flat files under their own names (two of one name each in a
 // folder of its own, so that the grader reports both), archives unpacked into a folder named after
 // them, and then archives found among those files unpacked the same way, one level deep.

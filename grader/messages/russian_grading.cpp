@@ -142,6 +142,15 @@ constexpr translation entries[] = {
     {"{0}: a symbolic link, not followed", "{0}: символическая ссылка, пропущена"},
     {"{0}: not a file or a folder, left out", "{0}: не файл и не папка, пропущено"},
     {"{0}: {1}, not unpacked", "{0}: {1} — не распаковано"},
+    // intake/: names in any encoding, and a class's download that is damaged in part
+    {"entry {0}: a name that cannot be read (not UTF-8, though the archive says it is)",
+     "элемент {0}: имя не читается (по словам архива, оно в UTF-8, но это не UTF-8)"},
+    {"entry {0}: a name that cannot be read (in UTF-8, and this machine has no UTF-8 locale, such as "
+     "C.UTF-8, to read it with)",
+     "элемент {0}: имя не читается (оно в UTF-8, а на этой машине нет локали UTF-8, например C.UTF-8, "
+     "чтобы его прочитать)"},
+    {"the rest of the download, after {0}, cannot be read: {1}", "остаток выгрузки после {0} не читается: {1}"},
+    {"the class's download: {0}", "выгрузка группы: {0}"},
 
     // core/class_grading.cpp: grading a class
     {"Submission", "Сданная работа"},

@@ -14,6 +14,12 @@ bool continuation(unsigned char b, unsigned char lo = 0x80, unsigned char hi = 0
     return b >= lo && b <= hi;
 }
 
+bool whitespace(char32_t c) {
+    return c == ' ' || c == '\t' || c == '\n';
+}
+
+} // namespace
+
 void append_utf8(std::string& out, char32_t c) {
     if (c < 0x80) {
         out += static_cast<char>(c);
@@ -32,20 +38,12 @@ void append_utf8(std::string& out, char32_t c) {
     }
 }
 
-// Characters that, shown as they are, would move the cursor, recolour the terminal, end an XML
-// document's validity or reorder the text around them.
 bool disruptive(char32_t c) {
     if (c == '\t' || c == '\n') return false;
     if (c < 0x20 || (c >= 0x7F && c <= 0x9F)) return true;
     if (c == 0xFFFE || c == 0xFFFF) return true;
     return (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
 }
-
-bool whitespace(char32_t c) {
-    return c == ' ' || c == '\t' || c == '\n';
-}
-
-} // namespace
 
 // The well-formed sequences of Unicode's table 3-7: the lead byte fixes the length and the range of
 // the second byte, which is what rules out overlong forms, surrogates and code points past U+10FFFF.

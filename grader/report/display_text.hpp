@@ -19,6 +19,14 @@ struct utf8_char {
 
 utf8_char next_utf8(std::string_view text);
 
+// `c` (a Unicode scalar value) appended to `out` in UTF-8.
+void append_utf8(std::string& out, char32_t c);
+
+// Characters that, shown as they are, would move the cursor, recolour the terminal, end an XML
+// document's validity or reorder the text around them: control characters but tab and newline,
+// U+FFFE/U+FFFF, bidirectional overrides.
+bool disruptive(char32_t c);
+
 // Well-formed UTF-8: every ill-formed sequence becomes U+FFFD; nothing else changes.
 std::string valid_utf8(std::string_view text);
 

@@ -30,8 +30,10 @@ skinning_fuzzer(fuzz_config SOURCES ${PROJECT_SOURCE_DIR}/grader/core/config.cpp
   LIBS nlohmann_json::nlohmann_json grader_messages DICTIONARY ${CMAKE_CURRENT_SOURCE_DIR}/config.dict)
 target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/grader)
 
-# The archive code alone, with libarchive: what a student's .zip or .tar.gz reaches.
-skinning_fuzzer(fuzz_archive SOURCES ${PROJECT_SOURCE_DIR}/grader/intake/archive.cpp LIBS PkgConfig::ARCHIVE grader_messages)
+# The archive code alone, with libarchive: what a student's .zip or .tar.gz reaches (and
+# grader_report for the UTF-8 of entry_name.cpp).
+skinning_fuzzer(fuzz_archive SOURCES ${PROJECT_SOURCE_DIR}/grader/intake/archive.cpp
+  ${PROJECT_SOURCE_DIR}/grader/intake/entry_name.cpp LIBS PkgConfig::ARCHIVE grader_report)
 target_include_directories(fuzz_archive PRIVATE ${PROJECT_SOURCE_DIR}/grader)
 
 # Writes the binary seeds (run by hand; not part of `fuzzers`).

@@ -1,16 +1,20 @@
 // A class as course platforms export it: whose each file is (Moodle's and Canvas's names), archives
-// unpacked safely (every kind of hostile entry refused or skipped, nothing written outside), and
-// one student's files gathered where the grader finds them.
+// unpacked safely (every kind of hostile entry refused or skipped, nothing written outside), names
+// in UTF-8 whatever the archive's encoding and the process's locale, a damaged entry of a class's
+// download costing only its student, and one student's files gathered where the grader finds them.
 
 #include "intake/archive.hpp"
 #include "intake/class_layout.hpp"
+#include "intake/entry_name.hpp"
 #include "intake/gather.hpp"
 #include "submission/submission.hpp"
 #include "support/archive_writer.hpp"
 #include "support/files.hpp"
+#include "support/zip_bytes.hpp"
 
 #include <gtest/gtest.h>
 
+#include <clocale>
 #include <fstream>
 
 namespace {
@@ -223,6 +227,218 @@ TEST(SafeUnpacking, TwoEntriesOfOneNameAndDamagedArchivesAreRefused) {
         const grader::unpack_result broken = unpack_archive(dir.path / name, into);
         EXPECT_FALSE(broken.ok) << name;
         EXPECT_FALSE(broken.problem.empty()) << name;
+    }
+}
+
+TEST(EntryNames, Utf8StaysCp866IsDecodedTheRestEscaped) {
+    for (const char* utf8 :
+         {"Иванов Иван_12345_assignsubmission_file_", "José Núñez", "王小明", "Émilie 😀", "plain.cpp"})
+        EXPECT_EQ(grader::entry_name(utf8), utf8);
+    // Windows' own compressed folder on a Russian system: CP866, without the UTF-8 mark.
+    EXPECT_EQ(grader::entry_name("\x8F\xA5\xE2\xE0\xAE\xA2 \x8F\xF1\xE2\xE0/stages.cpp"),
+              "Петров Пётр/stages.cpp");
+    EXPECT_EQ(grader::entry_name("\xF0\xA6\xA8\xAA \xFC"
+                                 "3"),
+              "Ёжик №3");
+    // CP1251's capitals fall on CP866's box drawing, which no name holds: kept escaped.
+    EXPECT_EQ(grader::entry_name("\xC8\xE2\xE0\xED\xEE\xE2.cpp"), "%C8%E2%E0%ED%EE%E2.cpp");
+    // What would end a CSV row or a line, recolour a terminal, or turn the text around.
+    EXPECT_EQ(grader::entry_name("a\nb\tc\x1b[31m.cpp"), "a%0Ab%09c%1B[31m.cpp");
+    EXPECT_EQ(grader::entry_name("evil\u202Eppc.exe"), "evil%E2%80%AEppc.exe");
+    EXPECT_EQ(grader::entry_name("\x8F\xA5\n"), "Пе%0A");
+}
+
+// Moodle's and Canvas's downloads mark their names as UTF-8; Windows' compressed folder writes CP866
+// without the mark, Info-ZIP on Linux UTF-8 without it; a tar's pax records hold UTF-8 (or the
+// bytes, marked BINARY), an old tar the bytes. Each comes out as the one UTF-8 name, in the C
+// locale (where libarchive lost every marked name that was not ASCII) as in C.UTF-8; a name marked
+// as UTF-8 that is not is left out and said so.
+TEST(SafeUnpacking, NamesComeOutInUtf8WhateverTheLocale) {
+    temp_folder dir;
+    const fs::path zip = dir.path / "names.zip";
+    test_support::write_zip(
+        zip, {{"Иванов Иван_12345_assignsubmission_file_/stages.cpp", "ru"},
+              {"José Núñez_2_assignsubmission_file/skinning.vert", "fr"},
+              {"王小明_3_assignsubmission_file/stages.cpp", "zh"},
+              {"Émilie 😀_4_assignsubmission_file/stages.cpp", "emoji"},
+              {"\x8F\xA5\xE2\xE0\xAE\xA2 \x8F\xF1\xE2\xE0\\\xE0\xA0\xA1\xAE\xE2\xA0.cpp", "cp866", false},
+              {"Сидорова Анна/stages.cpp", "unmarked UTF-8", false},
+              {"bad\xFF\xFE.cpp", "marked, not UTF-8"}});
+    std::vector<fs::path> tars;
+    for (const char* locale : {"C", "C.UTF-8"}) // libarchive's writer too writes otherwise in each
+        for (const archive_kind kind : {archive_kind::tar_gz, archive_kind::ustar_gz}) {
+            ASSERT_NE(std::setlocale(LC_ALL, locale), nullptr) << locale;
+            tars.push_back(dir.path / (std::string(kind == archive_kind::tar_gz ? "pax-" : "ustar-") +
+                                       locale + ".tar.gz"));
+            write_archive(tars.back(), kind,
+                          {{"Иванов Иван/stages.cpp", "ru"},
+                           {"王小明/😀.vert", "zh"},
+                           {"\x8F\xA5\xE2\xE0\xAE\xA2/stages.cpp", "cp866"}});
+        }
+    for (const char* locale : {"C", "C.UTF-8"}) {
+        ASSERT_NE(std::setlocale(LC_ALL, locale), nullptr) << locale;
+        const fs::path out = dir.path / (std::string("zip-") + locale);
+        fs::create_directory(out);
+        const grader::unpack_result r = unpack_archive(zip, out);
+        ASSERT_TRUE(r.ok) << locale << ": " << r.problem;
+        EXPECT_EQ(r.files, 6u) << locale;
+        EXPECT_EQ(read_file(out / "Иванов Иван_12345_assignsubmission_file_/stages.cpp"), "ru") << locale;
+        EXPECT_EQ(read_file(out / "José Núñez_2_assignsubmission_file/skinning.vert"), "fr") << locale;
+        EXPECT_EQ(read_file(out / "王小明_3_assignsubmission_file/stages.cpp"), "zh") << locale;
+        EXPECT_EQ(read_file(out / "Émilie 😀_4_assignsubmission_file/stages.cpp"), "emoji") << locale;
+        EXPECT_EQ(read_file(out / "Петров Пётр/работа.cpp"), "cp866") << locale;
+        EXPECT_EQ(read_file(out / "Сидорова Анна/stages.cpp"), "unmarked UTF-8") << locale;
+        EXPECT_EQ(tree(out).size(), 12u) << locale << ": six folders and six files, nothing else";
+        EXPECT_EQ(r.skipped,
+                  (std::vector<std::string>{"entry 7: a name that cannot be read (not UTF-8, though "
+                                            "the archive says it is)"}))
+            << locale;
+        for (const fs::path& tar : tars) {
+            const fs::path into = dir.path / (tar.stem().stem().string() + "-read-in-" + locale);
+            fs::create_directory(into);
+            const grader::unpack_result t = unpack_archive(tar, into);
+            ASSERT_TRUE(t.ok) << tar << " in " << locale << ": " << t.problem;
+            EXPECT_EQ(read_file(into / "Иванов Иван/stages.cpp"), "ru") << tar << " in " << locale;
+            EXPECT_EQ(read_file(into / "王小明/😀.vert"), "zh") << tar << " in " << locale;
+            EXPECT_EQ(read_file(into / "Петров/stages.cpp"), "cp866") << tar << " in " << locale;
+            EXPECT_EQ(tree(into).size(), 6u) << tar << " in " << locale;
+        }
+    }
+    std::setlocale(LC_ALL, "C");
+}
+
+// A course platform's download of the whole class: an entry that would refuse a student's archive
+// (damaged, hostile, twice) refuses only the student whose folder or file it lies in, and everyone
+// else is unpacked; a download cut short keeps what came before the cut. Only one that is no
+// archive at all is refused.
+TEST(SafeUnpacking, ADamagedEntryOfADownloadCostsOnlyItsStudent) {
+    temp_folder dir;
+    const fs::path zip = dir.path / "download.zip";
+    test_support::write_zip(zip, {{"Anna_1_assignsubmission_file/stages.cpp", "a"},
+                                  {"Boris_2_assignsubmission_file/stages.cpp", "damaged", true, true},
+                                  {"Boris_2_assignsubmission_file/skinning.vert", "after the damage"},
+                                  {"Vera_3_assignsubmission_file_stages.cpp", "flat, damaged", true, true},
+                                  {"Gleb_4_assignsubmission_file/../../escape.cpp", "hostile"},
+                                  {"Dina_5_assignsubmission_file/stages.cpp", "first"},
+                                  {"Dina_5_assignsubmission_file/stages.cpp", "second"},
+                                  {"../nobody.cpp", "hostile, nobody's"},
+                                  {"Anna_1_assignsubmission_file/skinning.vert", "a"}});
+    const grader::unpack_limits whole{1u << 30, 1000, 16};
+    const fs::path out = dir.path / "out";
+    fs::create_directory(out);
+    const grader::unpack_result r = grader::unpack_download(zip, out, whole, {});
+    ASSERT_TRUE(r.ok) << r.problem;
+    std::vector<std::string> refused;
+    for (const auto& p : r.refused) refused.push_back(p.top + (p.top_folder ? "/" : "") + " " + p.problem);
+    ASSERT_EQ(refused.size(), 5u);
+    EXPECT_EQ(refused[0].rfind("Boris_2_assignsubmission_file/ Boris_2_assignsubmission_file/stages.cpp: "
+                               "damaged or encrypted (ZIP bad CRC",
+                               0),
+              0u)
+        << refused[0];
+    EXPECT_EQ(
+        refused[1].rfind("Vera_3_assignsubmission_file_stages.cpp Vera_3_assignsubmission_file_stages.cpp: "
+                         "damaged or encrypted",
+                         0),
+        0u)
+        << refused[1];
+    EXPECT_EQ(refused[2],
+              "Gleb_4_assignsubmission_file/ Gleb_4_assignsubmission_file/../../escape.cpp: goes up "
+              "out of the archive's folder (..)");
+    EXPECT_EQ(refused[3],
+              "Dina_5_assignsubmission_file/ Dina_5_assignsubmission_file/stages.cpp: two entries "
+              "of this name");
+    EXPECT_EQ(refused[4], " ../nobody.cpp: goes up out of the archive's folder (..)");
+    // The damaged file is removed, not left half written; Boris's later entry is not unpacked.
+    EXPECT_EQ(tree(out), (std::vector<std::string>{
+                             "Anna_1_assignsubmission_file", "Anna_1_assignsubmission_file/skinning.vert",
+                             "Anna_1_assignsubmission_file/stages.cpp", "Boris_2_assignsubmission_file",
+                             "Dina_5_assignsubmission_file", "Dina_5_assignsubmission_file/stages.cpp"}));
+    EXPECT_FALSE(fs::exists(dir.path / "escape.cpp"));
+    // A student's own archive is refused whole for the same entry.
+    fs::create_directory(dir.path / "strict");
+    const grader::unpack_result strict = unpack_archive(zip, dir.path / "strict");
+    EXPECT_FALSE(strict.ok);
+    EXPECT_NE(strict.problem.find("Boris_2_assignsubmission_file/stages.cpp: damaged"), std::string::npos)
+        << strict.problem;
+
+    // Each refused entry goes to its student, even one with nothing else in the download (Vera,
+    // Gleb), and nobody else's; one of nobody's is listed as not graded.
+    const grader::class_listing listing = grader::list_class(out, {}, r.refused);
+    std::vector<std::string> rows;
+    for (const auto& e : listing.entries)
+        rows.push_back(e.key + " " + std::to_string(e.sources.size()) + " " +
+                       std::to_string(e.problems.size()));
+    EXPECT_EQ(rows, (std::vector<std::string>{"Anna_1 1 0", "Boris_2 1 1", "Dina_5 1 1", "Gleb_4 0 1",
+                                              "Vera_3 0 1"}));
+    EXPECT_EQ(listing.ignored,
+              (std::vector<std::string>{"the class's download: ../nobody.cpp: goes up out of the archive's "
+                                        "folder (..)"}));
+    std::map<std::string, grader::gathered> got;
+    for (const auto& e : listing.entries)
+        got[e.key] = grader::gather_submission(e, dir.path / "reports" / e.key / "submission");
+    EXPECT_EQ(got["Anna_1"].problem, "");
+    EXPECT_EQ(read_file(got["Anna_1"].folder / "stages.cpp"), "a");
+    EXPECT_EQ(got["Boris_2"].problem.rfind("the class's download: Boris_2_assignsubmission_file/stages.cpp: "
+                                           "damaged or encrypted",
+                                           0),
+              0u)
+        << got["Boris_2"].problem;
+    EXPECT_EQ(got["Gleb_4"].problem,
+              "the class's download: Gleb_4_assignsubmission_file/../../escape.cpp: goes "
+              "up out of the archive's folder (..)");
+
+    // Deflated data that does not inflate; and the same download cut short in its third entry.
+    const fs::path deflated = dir.path / "deflated.zip";
+    write_archive(deflated, archive_kind::zip,
+                  {{"Anna_1_assignsubmission_file/stages.cpp", std::string(20000, 'a')},
+                   {"Boris_2_assignsubmission_file/stages.cpp", std::string(20000, 'b')},
+                   {"Vera_3_assignsubmission_file/stages.cpp", std::string(20000, 'v')}});
+    const std::string bytes = read_file(deflated);
+    const std::string boris = "Boris_2_assignsubmission_file/stages.cpp";
+    const std::size_t name_at = bytes.find(boris); // the first is its local header's
+    ASSERT_NE(name_at, std::string::npos);
+    const std::size_t extra = static_cast<unsigned char>(bytes[name_at - 2]) |
+                              static_cast<std::size_t>(static_cast<unsigned char>(bytes[name_at - 1])) << 8;
+    std::string damaged = bytes;
+    for (std::size_t k = 0; k < 6; ++k) damaged[name_at + boris.size() + extra + k] ^= 0x5A;
+    std::ofstream(dir.path / "inflates-badly.zip", std::ios::binary) << damaged;
+    std::ofstream(dir.path / "cut.zip", std::ios::binary) << bytes.substr(0, bytes.find("Vera_3") + 60);
+    std::ofstream(dir.path / "text.zip") << "not an archive\n";
+    for (const char* name : {"inflates-badly.zip", "cut.zip", "text.zip"}) {
+        const fs::path into = dir.path / (std::string("out-") + name);
+        fs::create_directory(into);
+        const grader::unpack_result d = grader::unpack_download(dir.path / name, into, whole, {});
+        if (name == std::string("text.zip")) {
+            EXPECT_FALSE(d.ok);
+            EXPECT_EQ(d.problem.rfind("not a .zip or .tar.gz the grader can read", 0), 0u) << d.problem;
+            continue;
+        }
+        ASSERT_TRUE(d.ok) << name << ": " << d.problem;
+        EXPECT_EQ(read_file(into / "Anna_1_assignsubmission_file/stages.cpp"), std::string(20000, 'a'))
+            << name;
+        std::vector<std::string> tops;
+        for (const auto& p : d.refused) tops.push_back(p.top);
+        if (name == std::string("cut.zip")) { // cut in Vera's data: hers is damaged, and what follows lost
+            EXPECT_EQ(read_file(into / "Boris_2_assignsubmission_file/stages.cpp"), std::string(20000, 'b'));
+            ASSERT_EQ(tops, (std::vector<std::string>{"Vera_3_assignsubmission_file", ""}));
+            EXPECT_NE(
+                d.refused[0].problem.find("Vera_3_assignsubmission_file/stages.cpp: damaged or encrypted"),
+                std::string::npos)
+                << d.refused[0].problem;
+            EXPECT_EQ(
+                d.refused[1].problem.rfind(
+                    "the rest of the download, after Vera_3_assignsubmission_file/stages.cpp, cannot be read",
+                    0),
+                0u)
+                << d.refused[1].problem;
+        } else {
+            EXPECT_EQ(read_file(into / "Vera_3_assignsubmission_file/stages.cpp"), std::string(20000, 'v'));
+            ASSERT_EQ(tops, (std::vector<std::string>{"Boris_2_assignsubmission_file"}));
+            EXPECT_NE(d.refused[0].problem.find(boris + ": damaged or encrypted"), std::string::npos)
+                << d.refused[0].problem;
+            EXPECT_FALSE(fs::exists(into / boris));
+        }
     }
 }
 

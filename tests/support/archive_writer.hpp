@@ -19,7 +19,9 @@ struct archive_item {
     std::string target = {}; // of a link
 };
 
-enum class archive_kind { zip, tar_gz };
+// tar_gz: pax, names in UTF-8 records where the locale can say what they are, else their bytes
+// marked BINARY (as bsdtar and GNU tar write); ustar_gz: an old tar, the names' bytes alone.
+enum class archive_kind { zip, tar_gz, ustar_gz };
 
 inline void write_archive(const std::filesystem::path& file, archive_kind kind,
                           const std::vector<archive_item>& items) {
@@ -27,7 +29,10 @@ inline void write_archive(const std::filesystem::path& file, archive_kind kind,
     if (kind == archive_kind::zip) {
         archive_write_set_format_zip(out);
     } else {
-        archive_write_set_format_pax_restricted(out);
+        if (kind == archive_kind::tar_gz)
+            archive_write_set_format_pax_restricted(out);
+        else
+            archive_write_set_format_ustar(out);
         archive_write_add_filter_gzip(out);
     }
     if (archive_write_open_filename(out, file.c_str()) != ARCHIVE_OK)
@@ -55,7 +60,8 @@ inline void write_archive(const std::filesystem::path& file, archive_kind kind,
             archive_entry_set_hardlink(e, item.target.c_str());
             break;
         }
-        if (archive_write_header(out, e) != ARCHIVE_OK)
+        // A warning: a name the locale cannot translate, written as its bytes.
+        if (const int status = archive_write_header(out, e); status != ARCHIVE_OK && status != ARCHIVE_WARN)
             throw std::runtime_error("cannot write the entry " + item.name + ": " +
                                      archive_error_string(out));
         if (item.type == archive_item::file && !item.data.empty())

@@ -4,12 +4,16 @@
 #include "support/archive_writer.hpp"
 #include "support/files.hpp"
 #include "support/run_program.hpp"
+#include "support/zip_bytes.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -169,6 +173,155 @@ TEST(ClassGrading, PlatformDownloadsGiveNamesIdsAndGradeImports) {
     EXPECT_EQ(all["students"][0]["status"], "error");
     EXPECT_EQ(all["students"][1]["platform"], "canvas");
     EXPECT_EQ(all["students"][1]["late"], true);
+}
+
+// Names in every script, as a Russian class's platforms hand them out: Moodle's and Canvas's
+// downloads mark them as UTF-8 (Cyrillic, accented, CJK, emoji names here), a class folder zipped by
+// Windows' compressed folder holds CP866 without the mark, and so does one student's own zip. They
+// come out the same in class.csv, class.json, the gradebook imports and the pages, run in the C
+// locale and in C.UTF-8. One student's entry of the download is damaged and another's own archive
+// is no archive: each gets an error row with the reason, and everyone else is graded.
+TEST(ClassGrading, NamesInAnyScriptAndEncodingComeOutTheSameInEveryLocale) {
+    const fs::path source = SKINNING_SOURCE_DIR;
+    const test_support::temp_folder dir("skinning-class-names");
+    // The skeleton's files: cheap to grade (stage 1 says it is not implemented yet).
+    const std::string stages = read_file(source / "student/stages.cpp"),
+                      shader = read_file(source / "shaders/skinning.vert");
+    auto grade = [&](const char* locale, const fs::path& input, const fs::path& out,
+                     const std::string& options) {
+        return test_support::run_program("LC_ALL=" + std::string(locale) + " " + quoted(GRADE_PROGRAM) +
+                                         " --no-hidden " + options + " --class " + quoted(input.string()) +
+                                         " --out " + quoted(out.string()));
+    };
+    // Run again in the other locale into the same folder: the same files are found under the same
+    // names (the reports of all who were graded are kept, as graded before), and the tables come out
+    // byte for byte the same.
+    auto same_in_utf8_locale = [&](const fs::path& input, const fs::path& out, const std::string& options,
+                                   const std::string& kept) {
+        const std::string csv = read_file(out / "class.csv"), json = read_file(out / "class.json");
+        const auto again = grade("C.UTF-8", input, out, options);
+        EXPECT_EQ(again.exit_code, 1) << again.output;
+        EXPECT_NE(again.output.find(kept + " graded before"), std::string::npos) << again.output;
+        EXPECT_EQ(read_file(out / "class.csv"), csv);
+        EXPECT_EQ(read_file(out / "class.json"), json);
+    };
+    const std::string not_yet =
+        ",0,100,0,0,0,0,0,0,failed,\"Stage 1. Static pose: not implemented yet\",\"\"\n";
+
+    // Moodle: Olga zipped her project with Windows (CP866, no mark); Petr's stages.cpp is damaged
+    // in the download (its checksum is wrong); Anna's own zip is cut short.
+    const std::string olga_zip =
+        test_support::zip_bytes({{"\x8E\xAB\xEC\xA3\xA0\\stages.cpp", stages, false},
+                                 {"\x8E\xAB\xEC\xA3\xA0\\skinning.vert", shader, false}});
+    const fs::path moodle_zip = dir.path / "ПР10-Скелетная анимация-42.zip";
+    test_support::write_zip(moodle_zip,
+                            {{"Иванов Иван_12345_assignsubmission_file_/stages.cpp", stages},
+                             {"Иванов Иван_12345_assignsubmission_file_/skinning.vert", shader},
+                             {"José Núñez_12346_assignsubmission_file/stages.cpp", stages},
+                             {"José Núñez_12346_assignsubmission_file/skinning.vert", shader},
+                             {"王小明_12347_assignsubmission_file/stages.cpp", stages},
+                             {"王小明_12347_assignsubmission_file/skinning.vert", shader},
+                             {"Émilie 😀_12348_assignsubmission_file/stages.cpp", stages},
+                             {"Émilie 😀_12348_assignsubmission_file/skinning.vert", shader},
+                             {"Пётр Сидоров_12349_assignsubmission_file/stages.cpp", stages, true, true},
+                             {"Пётр Сидоров_12349_assignsubmission_file/skinning.vert", shader},
+                             {"Anna Broken_12350_assignsubmission_file/project.zip", olga_zip.substr(0, 100)},
+                             {"Ольга Ким_12351_assignsubmission_file/работа.zip", olga_zip}});
+    const fs::path moodle_out = dir.path / "moodle-out";
+    const auto moodle = grade("C", moodle_zip, moodle_out, "");
+    EXPECT_EQ(moodle.exit_code, 1) << moodle.output;
+    const std::string csv = read_file(moodle_out / "class.csv");
+    for (const char* row :
+         {"\"Иванов Иван_12345\",\"Иванов Иван\",\"12345\",",
+          "\"José Núñez_12346\",\"José Núñez\",\"12346\",", "\"王小明_12347\",\"王小明\",\"12347\",",
+          "\"Émilie 😀_12348\",\"Émilie 😀\",\"12348\",", "\"Ольга Ким_12351\",\"Ольга Ким\",\"12351\","})
+        EXPECT_NE(csv.find(row + not_yet), std::string::npos) << row << "\n" << csv;
+    EXPECT_NE(
+        csv.find(
+            "\"Пётр Сидоров_12349\",\"Пётр Сидоров\",\"12349\",,0,100,,,,,,,error,\"Submission: the class's "
+            "download: Пётр Сидоров_12349_assignsubmission_file/stages.cpp: damaged or encrypted (ZIP bad "
+            "CRC"),
+        std::string::npos)
+        << csv;
+    EXPECT_NE(
+        csv.find(
+            "\"Anna Broken_12350\",\"Anna Broken\",\"12350\",,0,100,,,,,,,error,\"Submission: project.zip: "),
+        std::string::npos)
+        << csv;
+    EXPECT_TRUE(fs::exists(moodle_out / "Ольга Ким_12351/submission/работа/Ольга/stages.cpp"))
+        << "Olga's CP866 names, decoded";
+    const auto all = nlohmann::json::parse(read_file(moodle_out / "class.json"));
+    std::vector<std::string> names;
+    for (const auto& row : all["students"]) names.push_back(row["name"]);
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"Anna Broken", "José Núñez", "Émilie 😀", "Иванов Иван",
+                                               "Ольга Ким", "Пётр Сидоров", "王小明"}));
+    const std::string worksheet = read_file(moodle_out / "moodle-grades.csv");
+    for (const char* row :
+         {"\"Participant 12345\",\"Иванов Иван\",0,100,\"", "\"Participant 12346\",\"José Núñez\",0,100,\"",
+          "\"Participant 12347\",\"王小明\",0,100,\"", "\"Participant 12348\",\"Émilie 😀\",0,100,\"",
+          "\"Participant 12349\",\"Пётр Сидоров\",0,100,\""})
+        EXPECT_NE(worksheet.find(row), std::string::npos) << row << "\n" << worksheet;
+    // The class page: each name as it is, linked to the student's folder of reports, whose page names
+    // the submission's folder in the download.
+    const std::string index = read_file(moodle_out / "index.html");
+    for (const std::string key :
+         {"Иванов Иван_12345", "José Núñez_12346", "王小明_12347", "Émilie 😀_12348"}) {
+        std::string link;
+        for (const unsigned char c : key) {
+            char hex[4];
+            std::snprintf(hex, sizeof hex, "%%%02X", c);
+            link += std::isalnum(c) || c == '_' ? std::string(1, static_cast<char>(c)) : std::string(hex);
+        }
+        EXPECT_NE(index.find("<a href=\"" + link + "/report.html\">" + key + "</a>"), std::string::npos)
+            << key << "\n"
+            << index;
+        EXPECT_TRUE(fs::exists(moodle_out / key / "report.html")) << key;
+    }
+    EXPECT_NE(read_file(moodle_out / "Иванов Иван_12345/report.html")
+                  .find("Иванов Иван_12345_assignsubmission_file_"),
+              std::string::npos);
+    same_in_utf8_locale(moodle_zip, moodle_out, "", "5 of 7");
+
+    // Canvas: flat files, sortable names in lower case without punctuation.
+    const fs::path canvas_zip = dir.path / "submissions.zip";
+    test_support::write_zip(canvas_zip, {{"ивановиван_2001_9001_stages.cpp", stages},
+                                         {"ивановиван_2001_9002_skinning.vert", shader},
+                                         {"núñezjosé_2002_9003_stages.cpp", stages},
+                                         {"núñezjosé_2002_9004_skinning.vert", shader},
+                                         {"王小明_2003_9005_stages.cpp", stages},
+                                         {"王小明_2003_9006_skinning.vert", shader}});
+    const fs::path canvas_out = dir.path / "canvas-out";
+    const auto canvas = grade("C", canvas_zip, canvas_out, "--no-html --assignment \"Практика 10 (4321)\"");
+    EXPECT_EQ(canvas.exit_code, 1) << canvas.output;
+    const std::string canvas_csv = read_file(canvas_out / "class.csv");
+    for (const char* row :
+         {"\"ивановиван_2001\",\"ивановиван\",\"2001\",", "\"núñezjosé_2002\",\"núñezjosé\",\"2002\",",
+          "\"王小明_2003\",\"王小明\",\"2003\","})
+        EXPECT_NE(canvas_csv.find(row + not_yet), std::string::npos) << row << "\n" << canvas_csv;
+    EXPECT_EQ(read_file(canvas_out / "canvas-grades.csv"),
+              "Student,ID,SIS User ID,SIS Login ID,Section,\"Практика 10 (4321)\"\n"
+              "Points Possible,,,,,100\n"
+              "\"núñezjosé\",2002,,,,0\n"
+              "\"ивановиван\",2001,,,,0\n"
+              "\"王小明\",2003,,,,0\n");
+    same_in_utf8_locale(canvas_zip, canvas_out, "--no-html", "3 of 3");
+
+    // A class folder zipped by Windows on a Russian system: a folder per student, CP866 names.
+    const fs::path windows_zip = dir.path / "group.zip";
+    test_support::write_zip(
+        windows_zip, {{"\x8F\xA5\xE2\xE0\xAE\xA2 \x8F\xF1\xE2\xE0\\stages.cpp", stages, false},
+                      {"\x8F\xA5\xE2\xE0\xAE\xA2 \x8F\xF1\xE2\xE0\\skinning.vert", shader, false},
+                      {"\x91\xA8\xA4\xAE\xE0\xAE\xA2\xA0 \x80\xAD\xAD\xA0\\stages.cpp", stages, false},
+                      {"\x91\xA8\xA4\xAE\xE0\xAE\xA2\xA0 \x80\xAD\xAD\xA0\\skinning.vert", shader, false}});
+    const fs::path windows_out = dir.path / "windows-out";
+    const auto windows = grade("C", windows_zip, windows_out, "--no-html");
+    EXPECT_EQ(windows.exit_code, 1) << windows.output;
+    const std::string windows_csv = read_file(windows_out / "class.csv");
+    for (const char* row :
+         {"\"Петров Пётр\",\"Петров Пётр\",\"\",", "\"Сидорова Анна\",\"Сидорова Анна\",\"\","})
+        EXPECT_NE(windows_csv.find(row + not_yet), std::string::npos) << row << "\n" << windows_csv;
+    same_in_utf8_locale(windows_zip, windows_out, "--no-html", "2 of 2");
 }
 
 // Graded side by side (--jobs 2), a submission that loops for ever and one that forks without end

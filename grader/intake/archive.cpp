@@ -81,7 +81,8 @@ class utf8_names {
     utf8_names(const utf8_names&) = delete;
     utf8_names& operator=(const utf8_names&) = delete;
 
-    // False where the machine has no UTF-8 locale at all (glibc has C.UTF-8 since 2.35).
+    // False where the machine has no UTF-8 locale at all (Debian and Fedora ship C.UTF-8, glibc
+    // itself since 2.35).
     static bool available() { return utf8() != locale_t{}; }
 
   private:

@@ -149,7 +149,8 @@ constexpr translation entries[] = {
      "C.UTF-8, to read it with)",
      "элемент {0}: имя не читается (оно в UTF-8, а на этой машине нет локали UTF-8, например C.UTF-8, "
      "чтобы его прочитать)"},
-    {"the rest of the download, after {0}, cannot be read: {1}", "остаток выгрузки после {0} не читается: {1}"},
+    {"the rest of the download, after {0}, cannot be read: {1}",
+     "остаток выгрузки после {0} не читается: {1}"},
     {"the class's download: {0}", "выгрузка группы: {0}"},
 
     // core/class_grading.cpp: grading a class

@@ -81,18 +81,22 @@ add_library(grader_messages STATIC
 )
 target_include_directories(grader_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The bottom layer (base/): fingerprints, UTF-8, files written whole (header-only).
+add_library(grader_base STATIC base/fingerprint.cpp base/utf8.cpp)
+target_include_directories(grader_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_base PRIVATE PkgConfig::XXHASH)
+
 # What a grading finds (core/report.hpp): written by the checks, read by the report writers.
 add_library(grader_report_model STATIC core/report.cpp)
 target_include_directories(grader_report_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_report_model PUBLIC grader_messages)
+target_link_libraries(grader_report_model PUBLIC grader_messages grader_base)
 
 add_subdirectory(report)
 
-# Everything below the top layer (grading/): the layers base, runner, sandbox, submission, core,
+# Everything below the top layer (grading/) and above base/: the layers runner, sandbox, submission, core,
 # images, checks, golden and intake, in the order in which they may include each other
 # (tests/test_layers.cpp holds it).
 add_library(grader_core STATIC
-  base/fingerprint.cpp
   core/config.cpp
   core/shader_cache.cpp
   core/task_runner.cpp
@@ -125,7 +129,7 @@ target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 # skinning_gl for reading shaders and writing images; the stage functions are never linked here.
 target_link_libraries(grader_core PUBLIC grader_report_model skinning_gl nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::XXHASH PkgConfig::ARCHIVE)
+  PRIVATE PkgConfig::ARCHIVE)
 
 # The image comparison (images/frame_compare.hpp), in two forms: the image service, which keeps
 # OpenImageIO loaded between gradings (images/image_service.hpp), and the plugin that the grader

@@ -100,13 +100,15 @@ std::vector<std::string> upward_includes(const fs::path& tree) {
 const fs::path source_dir = SKINNING_SOURCE_DIR;
 
 TEST(Layers, EveryFolderOfTheGraderAndTheFrameworkIsALayer) {
-    for (const fs::path& tree : {source_dir / "framework", source_dir / "grader"})
-        for (const auto& entry : fs::directory_iterator(tree))
-            if (entry.is_directory() && entry.path().filename() != "config" &&
-                entry.path().filename() != "shaders")
-                EXPECT_GE(rank_of(entry.path().filename().string()).rank, 0)
-                    << entry.path().filename() << " is a folder of " << tree.filename()
-                    << " that tests/test_layers.cpp does not place among the layers";
+    for (const fs::path& tree : {source_dir / "framework", source_dir / "grader"}) {
+        for (const auto& entry : fs::directory_iterator(tree)) {
+            const std::string folder = entry.path().filename().string();
+            if (!entry.is_directory() || folder == "config" || folder == "shaders") continue; // no code
+            EXPECT_GE(rank_of(folder).rank, 0)
+                << folder << " is a folder of " << tree.filename()
+                << " that tests/test_layers.cpp does not place among the layers";
+        }
+    }
 }
 
 TEST(Layers, EveryIncludePointsDown) {

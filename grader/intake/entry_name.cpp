@@ -1,6 +1,6 @@
 #include "intake/entry_name.hpp"
 
-#include "report/display_text.hpp"
+#include "base/utf8.hpp"
 
 #include <cstdio>
 
@@ -38,7 +38,7 @@ bool cp866_letter(unsigned char b) {
 
 // Tab and newline too: in a name they end a CSV row or a line of the progress.
 bool unsafe(char32_t c) {
-    return c == '\t' || c == '\n' || display::disruptive(c);
+    return c == '\t' || c == '\n' || disruptive(c);
 }
 
 void escape(std::string& out, std::string_view bytes) {
@@ -50,8 +50,8 @@ void escape(std::string& out, std::string_view bytes) {
 }
 
 bool well_formed(std::string_view raw) {
-    for (display::utf8_char c; !raw.empty(); raw.remove_prefix(c.length))
-        if (!(c = display::next_utf8(raw)).valid) return false;
+    for (utf8_char c; !raw.empty(); raw.remove_prefix(c.length))
+        if (!(c = next_utf8(raw)).valid) return false;
     return true;
 }
 
@@ -60,8 +60,8 @@ bool well_formed(std::string_view raw) {
 std::string entry_name(std::string_view raw) {
     std::string out;
     if (well_formed(raw)) {
-        for (display::utf8_char c; !raw.empty(); raw.remove_prefix(c.length)) {
-            c = display::next_utf8(raw);
+        for (utf8_char c; !raw.empty(); raw.remove_prefix(c.length)) {
+            c = next_utf8(raw);
             if (unsafe(c.code))
                 escape(out, raw.substr(0, c.length));
             else
@@ -76,7 +76,7 @@ std::string entry_name(std::string_view raw) {
         if (c == 0 || unsafe(c))
             escape(out, std::string_view(reinterpret_cast<const char*>(&b), 1));
         else
-            display::append_utf8(out, c);
+            append_utf8(out, c);
     }
     return out;
 }

@@ -3,32 +3,20 @@
 // their files): it can hold any bytes. These turn it, and the points, into text that every writer
 // can embed without breaking its format or the terminal that shows it.
 
+#include "base/utf8.hpp"
+
 #include <cstddef>
 #include <string>
 #include <string_view>
 
 namespace grader::display {
 
-// One decoded character. An ill-formed sequence gives U+FFFD and the length of its maximal subpart
-// (Unicode 15, section 3.9), so one bad byte never swallows the good characters after it.
-struct utf8_char {
-    char32_t code = 0;
-    std::size_t length = 0; // bytes consumed; at least 1 unless the input is empty
-    bool valid = false;
-};
-
-utf8_char next_utf8(std::string_view text);
-
-// `c` (a Unicode scalar value) appended to `out` in UTF-8.
-void append_utf8(std::string& out, char32_t c);
-
-// Characters that, shown as they are, would move the cursor, recolour the terminal, end an XML
-// document's validity or reorder the text around them: control characters but tab and newline,
-// U+FFFE/U+FFFF, bidirectional overrides.
-bool disruptive(char32_t c);
-
-// Well-formed UTF-8: every ill-formed sequence becomes U+FFFD; nothing else changes.
-std::string valid_utf8(std::string_view text);
+// The UTF-8 primitives of base/utf8.hpp, under the names the writers use.
+using grader::append_utf8;
+using grader::disruptive;
+using grader::next_utf8;
+using grader::utf8_char;
+using grader::valid_utf8;
 
 // valid_utf8, and also without the characters that change how the rest is shown: control characters
 // (terminal escapes, XML 1.0's forbidden ones), U+FFFE/U+FFFF and bidirectional overrides become

@@ -31,9 +31,9 @@ skinning_fuzzer(fuzz_config SOURCES ${PROJECT_SOURCE_DIR}/grader/core/config.cpp
 target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/grader)
 
 # The archive code alone, with libarchive: what a student's .zip or .tar.gz reaches (and
-# grader_report for the UTF-8 of entry_name.cpp).
+# grader_base for the UTF-8 of entry_name.cpp, grader_messages for the errors).
 skinning_fuzzer(fuzz_archive SOURCES ${PROJECT_SOURCE_DIR}/grader/intake/archive.cpp
-  ${PROJECT_SOURCE_DIR}/grader/intake/entry_name.cpp LIBS PkgConfig::ARCHIVE grader_report)
+  ${PROJECT_SOURCE_DIR}/grader/intake/entry_name.cpp LIBS PkgConfig::ARCHIVE grader_base grader_messages)
 target_include_directories(fuzz_archive PRIVATE ${PROJECT_SOURCE_DIR}/grader)
 
 # Writes the binary seeds (run by hand; not part of `fuzzers`).

@@ -7,7 +7,7 @@
 
 #include "fuzz_check.hpp"
 #include "intake/archive.hpp"
-#include "report/display_text.hpp"
+#include "base/utf8.hpp"
 
 #include <unistd.h>
 
@@ -57,7 +57,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             FUZZ_CHECK(!e.is_symlink());
             FUZZ_CHECK(e.is_directory() || e.is_regular_file());
             const std::string name = e.path().filename().string();
-            FUZZ_CHECK(grader::display::valid_utf8(name) == name);
+            FUZZ_CHECK(grader::valid_utf8(name) == name);
             if (e.is_regular_file()) bytes += e.file_size(), ++files;
         }
         // A refusal may leave the file it was writing, cut at the limit, and one file past the count.

@@ -82,7 +82,7 @@ are the platforms' grade imports for the students their downloads named.
 For CI and course platforms (ci/README.md; scripts/ci-grade.sh passes these):
   --gradescope FILE   also write Gradescope's results.json
   --prairielearn FILE also write PrairieLearn's results.json (with the images check's pictures)
-  --classroom FILE    also write the result GitHub Classroom's grading reporter reads
+  --classroom FILE    also write the runners GitHub Classroom's grading reporter reads
   --score-line        end with the line "SKINNING_SCORE: 87.5% (35/40 points)", for a CI's
                       coverage regex (GitLab's coverage:)
 Where the grader cannot grade (a missing file, a broken build), these files are still written:

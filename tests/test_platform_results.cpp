@@ -11,8 +11,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <unistd.h>
 
 namespace {
@@ -136,35 +140,209 @@ TEST(PrairieLearn, NotGradableWithTheReason) {
     EXPECT_EQ(j["format_errors"], json::array({"skinning.vert: not found"}));
 }
 
-TEST(Classroom, TheReportersFormatWithAScorePerCheck) {
-    const std::string text = grader::classroom_results(sample());
-    EXPECT_EQ(text.find('\n'), text.size() - 1) << "one line";
-    const json j = json::parse(text);
-    EXPECT_EQ(j["version"], 1);
-    EXPECT_EQ(j["status"], "fail");
-    EXPECT_EQ(j["max_score"], 55);
-    ASSERT_EQ(j["tests"].size(), 4u);
-    double total = 0;
-    for (const json& t : j["tests"]) total += t["score"].get<double>();
-    EXPECT_DOUBLE_EQ(total, 30.5) << "the reporter's Points are the sum of the tests' scores";
-    EXPECT_EQ(j["tests"][0]["status"], "pass");
-    EXPECT_EQ(j["tests"][1]["status"], "fail");
-    EXPECT_EQ(j["tests"][2]["status"], "error");
+namespace {
 
-    const json failure = json::parse(grader::classroom_failure("no stages.cpp", 100));
-    EXPECT_EQ(failure["status"], "error");
-    EXPECT_EQ(failure["max_score"], 100) << "a maximum of 0 would make the reporter skip it";
-    EXPECT_EQ(failure["tests"][0]["score"], 0);
+// The runners of classroom_results: one a line, "<id> <result as one line of JSON>".
+std::vector<std::pair<std::string, json>> classroom_runners(const std::string& text) {
+    std::vector<std::pair<std::string, json>> runners;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        const std::size_t space = line.find(' ');
+        EXPECT_NE(space, std::string::npos) << line;
+        if (space == std::string::npos) continue;
+        runners.emplace_back(line.substr(0, space), json::parse(line.substr(space + 1)));
+    }
+    return runners;
+}
+
+// What classroom-resources/autograding-grading-reporter v1 (src/) says, in its own arithmetic:
+// left-to-right sums of doubles over the runners in the order given.
+struct reporter_totals {
+    double table = 0;      // its log: each runner (tests passed / tests) * max_score
+    double notice = 0;     // "Points X/Y", which Classroom records: every test's score, summed
+    double table_max = 0;  // the table's maxima
+    double notice_max = 0; // the notice's Y: the runners' max_score, those of 0 left out
+};
+
+reporter_totals reporter_would_say(const std::vector<std::pair<std::string, json>>& runners) {
+    reporter_totals r;
+    for (const auto& [id, result] : runners) {
+        const double max = result.value("max_score", 0.0);
+        int passed = 0;
+        for (const json& t : result["tests"]) passed += t["status"] == "pass";
+        r.table += static_cast<double>(passed) / static_cast<double>(result["tests"].size()) * max;
+        r.table_max += max;
+        if (max == 0) continue;
+        r.notice_max += max;
+        for (const json& t : result["tests"]) r.notice += t["score"].get<double>();
+    }
+    return r;
+}
+
+// The property that makes the log agree with the notice: in every runner, each test scores the
+// runner's whole maximum when it passes and 0 otherwise, and it has one test, so that (passed /
+// tests) * max_score is its score. Then both totals are the same sums of the same numbers; and
+// they are the report's points and maximum.
+void expect_log_agrees_with_notice(const grade_report& report) {
+    SCOPED_TRACE(::testing::Message() << report.points() << "/" << report.max_points());
+    const std::string text = grader::classroom_results(report);
+    const auto runners = classroom_runners(text);
+    ASSERT_FALSE(runners.empty());
+    std::set<std::string> ids;
+    for (const auto& [id, result] : runners) {
+        EXPECT_TRUE(!id.empty() &&
+                    std::all_of(id.begin(), id.end(), [](unsigned char c) { return std::isalnum(c); }))
+            << id << ": the runners input takes letters and digits";
+        EXPECT_TRUE(ids.insert(id).second) << id << " twice";
+        EXPECT_EQ(result["version"], 1);
+        ASSERT_EQ(result["tests"].size(), 1u) << id;
+        const json& test = result["tests"][0];
+        EXPECT_EQ(test["score"], test["status"] == "pass" ? result["max_score"] : json(0))
+            << id << ": " << result;
+    }
+    const reporter_totals said = reporter_would_say(runners);
+    EXPECT_EQ(said.table, said.notice) << "the log's total and Classroom's points";
+    EXPECT_EQ(said.table_max, said.notice_max);
+    EXPECT_NEAR(said.notice, report.points(), 0.006);
+    // Bit for bit the maximum of one runner a check (the maxima to two decimals), for every student.
+    double whole = 0;
+    for (const check_result& c : report.checks) whole += std::round(c.max_points * 100) / 100;
+    EXPECT_EQ(said.notice_max, whole);
+    EXPECT_NEAR(said.notice_max, report.max_points(), 0.006);
+}
+
+grade_report all_passed() {
+    grade_report r;
+    r.checks.push_back({"stage1", "Stage 1. Static pose", 20, 20, verdict::pass, "", {}});
+    r.checks.push_back({"stage2", "Stage 2. Bone uniforms", 15, 15, verdict::pass, "", {}});
+    r.checks.push_back({"stage3", "Stage 3. Skinning", 25, 25, verdict::pass, "", {}});
+    r.checks.push_back({"stage4", "Stage 4. Interpolation", 20, 20, verdict::pass, "", {}});
+    r.checks.push_back({"stage5", "Stage 5. Easing", 10, 10, verdict::pass, "", {}});
+    r.checks.push_back({"images", "Images", 10, 10, verdict::pass, "", {}});
+    return r;
+}
+
+// all_passed with the hidden checks of grader/config/hidden.json after the public ones.
+grade_report with_hidden(grade_report r) {
+    const std::size_t public_checks = r.checks.size();
+    for (std::size_t i = 0; i < public_checks; ++i) {
+        check_result h = r.checks[i];
+        h.id += ".hidden";
+        h.title += " (hidden)";
+        h.max_points /= 2;
+        h.points /= 2;
+        h.hidden = true;
+        r.checks.push_back(h);
+    }
+    r.hidden.graded = true;
+    return r;
+}
+
+void set(check_result& c, double points, verdict v = verdict::fail) {
+    c.points = points;
+    c.outcome = v;
+    c.diagnosis = "wrong";
+}
+
+} // namespace
+
+TEST(Classroom, TheReportersFormatARunnerPerCheck) {
+    const std::string text = grader::classroom_results(sample());
+    const auto runners = classroom_runners(text);
+    EXPECT_EQ(text.back(), '\n');
+    std::vector<std::string> ids;
+    for (const auto& [id, result] : runners) ids.push_back(id);
+    EXPECT_EQ(ids, (std::vector<std::string>{"stage1", "stage2earned", "stage2lost", "images", "stage1earned",
+                                             "stage1lost"}))
+        << "a check with part of its points is two runners";
+    const json& stage1 = runners[0].second;
+    EXPECT_EQ(stage1["status"], "pass");
+    EXPECT_EQ(stage1["max_score"], 20);
+    EXPECT_EQ(stage1["tests"][0]["name"], "Stage 1. Static pose");
+    EXPECT_EQ(stage1["tests"][0]["score"], 20);
+    const json& earned = runners[1].second;
+    EXPECT_EQ(earned["status"], "fail") << "the check's status: the reporter fails the job on it";
+    EXPECT_EQ(earned["max_score"], 7.5);
+    EXPECT_EQ(earned["tests"][0]["status"], "pass");
+    EXPECT_EQ(earned["tests"][0]["score"], 7.5);
+    EXPECT_EQ(earned["tests"][0]["name"], "Stage 2. Bone uniforms: 7.5 of 15 points earned");
+    const json& lost = runners[2].second;
+    EXPECT_EQ(lost["max_score"], 7.5);
+    EXPECT_EQ(lost["tests"][0]["status"], "fail");
+    EXPECT_EQ(lost["tests"][0]["score"], 0);
+    EXPECT_EQ(lost["tests"][0]["name"], "Stage 2. Bone uniforms: 7.5 of 15 points lost");
+    EXPECT_EQ(lost["tests"][0]["message"], "fail: bone 3 not uploaded");
+    const json& images = runners[3].second;
+    EXPECT_EQ(images["status"], "error");
+    EXPECT_EQ(images["max_score"], 10);
+    EXPECT_EQ(images["tests"][0]["status"], "error") << "the reporter prints the message of an error";
+    EXPECT_EQ(images["tests"][0]["score"], 0);
+    EXPECT_EQ(runners[4].second["tests"][0]["name"], "Stage 1. Static pose: 3 of 10 points earned");
+    // The hidden checks' ids without their dots; an id given twice gets a number.
+    grade_report twice = with_hidden(all_passed());
+    twice.checks.push_back(twice.checks[0]);
+    const auto twice_runners = classroom_runners(grader::classroom_results(twice));
+    EXPECT_EQ(twice_runners[6].first, "stage1hidden");
+    EXPECT_EQ(twice_runners.back().first, "stage12");
+
+    const auto failure = classroom_runners(grader::classroom_failure("no stages.cpp", 100));
+    ASSERT_EQ(failure.size(), 1u);
+    EXPECT_EQ(failure[0].first, "grading");
+    EXPECT_EQ(failure[0].second["status"], "error");
+    EXPECT_EQ(failure[0].second["max_score"], 100) << "a maximum of 0 would make the reporter skip it";
+    EXPECT_EQ(failure[0].second["tests"][0]["score"], 0);
+    EXPECT_NE(std::string(failure[0].second["tests"][0]["message"]).find("no stages.cpp"), std::string::npos);
+}
+
+// The reporter's log (a line per runner, a table) and its notice, which Classroom records, give the
+// same points: all passed, a stage failed, part of the points, hidden checks or not, zero points.
+TEST(Classroom, TheReportersLogSaysThePointsClassroomRecords) {
+    expect_log_agrees_with_notice(sample());
+    expect_log_agrees_with_notice(all_passed());
+    expect_log_agrees_with_notice(with_hidden(all_passed()));
+
+    grade_report stage4 = with_hidden(all_passed());
+    set(stage4.checks[3], 10);
+    set(stage4.checks[9], 5);
+    set(stage4.checks[5], 0);
+    set(stage4.checks[11], 0);
+    expect_log_agrees_with_notice(stage4);
+    // Without the hidden checks (the student kit), with points no double holds exactly.
+    grade_report public_only = all_passed();
+    set(public_only.checks[3], 20.0 / 3);
+    set(public_only.checks[5], 10.0 * 5 / 6, verdict::error);
+    expect_log_agrees_with_notice(public_only);
+
+    grade_report zero = with_hidden(all_passed());
+    for (check_result& c : zero.checks) set(c, 0, verdict::not_implemented);
+    expect_log_agrees_with_notice(zero);
+    for (check_result& c : zero.checks) c.max_points = 0;
+    expect_log_agrees_with_notice(zero);
+}
+
+// Every split of a check's points (in hundredths) beside an inexact split of another: the maximum
+// the reporter sums is the same double as for everyone else, and its log still agrees with it.
+TEST(Classroom, EveryPartOfAChecksPointsKeepsTheMaximumExact) {
+    grade_report r = with_hidden(all_passed());
+    set(r.checks[8], 4.17); // 4.17 of 12.5 here and 12.21 of 20 in stage 4 would add to 150.00000000000003
+    set(r.checks[11], 1.67);
+    for (int cents = 1; cents < 2000; ++cents) {
+        set(r.checks[3], cents / 100.0);
+        set(r.checks[9], (2000 - cents) / 200.0);
+        expect_log_agrees_with_notice(r);
+        if (::testing::Test::HasFailure()) break;
+    }
 }
 
 TEST(PlatformResults, InRussianTheWordsChangeAndTheFieldsDoNot) {
     grader::set_report_language(grader::language::ru);
     const json gradescope = json::parse(grader::gradescope_results(sample(), 1));
-    const json classroom = json::parse(grader::classroom_results(sample()));
+    const auto classroom = classroom_runners(grader::classroom_results(sample()));
     grader::set_report_language(grader::language::en);
     EXPECT_EQ(gradescope["tests"][1]["status"], "failed");
     EXPECT_EQ(gradescope["tests"][3]["visibility"], "after_published");
-    EXPECT_EQ(classroom["tests"][1]["status"], "fail");
+    EXPECT_EQ(classroom[2].second["tests"][0]["status"], "fail");
+    EXPECT_EQ(classroom[1].second["tests"][0]["name"], "Stage 2. Bone uniforms: получено баллов — 7.5 из 15");
     const std::string output = gradescope["tests"][1]["output"];
     EXPECT_EQ(output.find("fail:"), std::string::npos) << output;
 }

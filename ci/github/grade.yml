@@ -23,7 +23,9 @@ jobs:
         run: bash scripts/install-deps.sh --student
       - name: Build the grader
         run: cmake --preset default && cmake --build --preset default --target grade
-      # The report into the job's summary page; the points into the step's outputs.
+      # The report into the job's summary page; the points into the step's outputs; for the
+      # reporter, its runners (a check each, two for a check with part of its points) into the
+      # output `runners` and their results into the job's environment (<RUNNER>_RESULTS).
       # --lang ru for the reports in Russian.
       - name: Grade
         id: grade
@@ -39,7 +41,5 @@ jobs:
       - name: Autograding Reporter
         if: always()
         uses: classroom-resources/autograding-grading-reporter@v1
-        env:
-          GRADE_RESULTS: "${{ steps.grade.outputs.result }}"
         with:
-          runners: grade
+          runners: "${{ steps.grade.outputs.runners }}"

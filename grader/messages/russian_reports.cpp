@@ -127,6 +127,10 @@ constexpr translation entries[] = {
      "PrairieLearn принимает не больше 1 МиБ результатов|{0} картинок не вошло: PrairieLearn принимает не "
      "больше 1 МиБ результатов"},
     {"Grading", "Оценивание"},
+
+    // classroom_results.cpp: a check with part of its points, as two of the reporter's runners
+    {"{0}: {1} of {2} points earned", "{0}: получено баллов — {1} из {2}"},
+    {"{0}: {1} of {2} points lost", "{0}: потеряно баллов — {1} из {2}"},
 };
 
 } // namespace

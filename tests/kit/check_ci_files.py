@@ -4,7 +4,7 @@ well, or names every fault and exits 1.
 
   check_ci_files.py workflow FILE                 the GitHub workflow (ci/github/grade.yml)
   check_ci_files.py github-run FILE STEP          prints the `run:` of the step with id STEP
-  check_ci_files.py github-outputs OUTPUT SUMMARY REPORT_DIR
+  check_ci_files.py github-outputs OUTPUT ENV SUMMARY REPORT_DIR
   check_ci_files.py gitlab FILE                   the GitLab template (ci/gitlab-ci.yml)
   check_ci_files.py gitlab-script FILE            prints the job's script, one command a line
   check_ci_files.py gitlab-log FILE LOG REPORT_DIR
@@ -58,8 +58,8 @@ ACTIONS = {
 }
 REQUIRED = {"actions/upload-artifact@v4": {"path"},
             "classroom-resources/autograding-grading-reporter@v1": {"runners"}}
-# What scripts/ci-grade.sh writes into $GITHUB_OUTPUT.
-GRADE_OUTPUTS = {"result", "points", "max-points", "percent", "report"}
+# What scripts/ci-grade.sh writes into $GITHUB_OUTPUT (and the runners' results into $GITHUB_ENV).
+GRADE_OUTPUTS = {"runners", "points", "max-points", "percent", "report"}
 
 
 def check_workflow(path):
@@ -101,17 +101,18 @@ def check_workflow(path):
         fault("one grading reporter step, not %d" % len(reporters))
         return
     reporter = reporters[0]
-    runners = [r.strip() for r in str(reporter["with"]["runners"]).split(",")]
-    env = reporter.get("env", {})
-    for r in runners:
-        # The reporter reads the env variable <ID>_RESULTS; ids other than letters and digits make
-        # it print a wrong error (its issue 5).
-        if not re.fullmatch(r"[A-Za-z0-9]+", r):
-            fault("runner id %s: letters and digits only" % r)
-        if r not in ids:
-            fault("runner %s is no step's id" % r)
-        if env.get(r.upper() + "_RESULTS") != "${{ steps.%s.outputs.result }}" % r:
-            fault("the reporter needs env %s_RESULTS: ${{ steps.%s.outputs.result }}" % (r.upper(), r))
+    # The runners are the grading's (a check each, two for a check with part of its points): the
+    # grading step names them in its output `runners` and sets each one's <ID>_RESULTS through
+    # $GITHUB_ENV, where the reporter reads it (its src/main.js).
+    grading = [i for i, s in ids.items() if "ci-grade.sh" in s.get("run", "")]
+    if len(grading) != 1:
+        fault("one step with an id runs scripts/ci-grade.sh, not %d" % len(grading))
+    elif str(reporter["with"]["runners"]).strip() != "${{ steps.%s.outputs.runners }}" % grading[0]:
+        fault("the reporter's runners must be ${{ steps.%s.outputs.runners }}, not %s"
+              % (grading[0], reporter["with"]["runners"]))
+    for name in reporter.get("env", {}) or {}:
+        if name.endswith("_RESULTS"):
+            fault("the reporter's env %s would hide the result scripts/ci-grade.sh sets" % name)
     for s in steps[steps.index(ids.get("grade", steps[0])) + 1:]:
         if s.get("if") != "always()":
             fault("%s must run when the grading step fails too: if: always()" % s.get("name"))
@@ -128,39 +129,94 @@ def close(a, b):
     return abs(float(a) - float(b)) < 0.006
 
 
-def check_github_outputs(output_file, summary_file, report_dir):
-    report = read_report(report_dir)
-    outputs = {}
-    for line in open(output_file, encoding="utf-8").read().split("\n"):
+def read_name_values(path, what):
+    values = {}
+    for line in open(path, encoding="utf-8").read().split("\n"):
         if not line:
             continue
         # The runner's rule: NAME=VALUE when '=' comes before any '<<'.
         if "=" not in line or ("<<" in line and line.index("<<") < line.index("=")):
-            fault("$GITHUB_OUTPUT: not NAME=VALUE: %r" % line[:80])
+            fault("%s: not NAME=VALUE: %r" % (what, line[:80]))
             continue
         name, value = line.split("=", 1)
-        outputs[name] = value
+        values[name] = value
+    return values
+
+
+def reporter_would_say(runners):
+    """classroom-resources/autograding-grading-reporter v1 (src/): its log and table give each runner
+    (tests passed / tests) * max_score; its notice "Points X/Y", which Classroom records, the sum
+    of every test's score over the sum of the runners' max_score (runners of 0 left out)."""
+    table = table_max = notice = notice_max = 0.0
+    for _, result in runners:
+        tests = result.get("tests", [])
+        max_score = result.get("max_score") or 0
+        passed = sum(1 for t in tests if t.get("status") == "pass")
+        table += passed / len(tests) * max_score if tests else 0
+        table_max += max_score
+        if max_score:
+            notice_max += max_score
+            notice += sum(t.get("score", 0) for t in tests)
+    return table, table_max, notice, notice_max
+
+
+def check_github_outputs(output_file, env_file, summary_file, report_dir):
+    report = read_report(report_dir)
+    outputs = read_name_values(output_file, "$GITHUB_OUTPUT")
+    env = read_name_values(env_file, "$GITHUB_ENV")
     if set(outputs) != GRADE_OUTPUTS:
         fault("$GITHUB_OUTPUT holds %s, not %s" % (sorted(outputs), sorted(GRADE_OUTPUTS)))
         return
-    result = json.loads(base64.b64decode(outputs["result"], validate=True))
-    if result.get("version") != 1 or result.get("status") not in ("pass", "fail", "error"):
-        fault("result: version 1 and status pass/fail/error, not %s" % result)
-    tests = result.get("tests", [])
-    if len(tests) != len(report["checks"]) or not tests:
-        fault("result: %d tests for %d checks" % (len(tests), len(report["checks"])))
-    for t, c in zip(tests, report["checks"]):
-        if t.get("name") != c["title"] or not close(t.get("score"), c["points"]):
-            fault("result: test %s %s, report %s %s" % (t.get("name"), t.get("score"), c["title"], c["points"]))
-        if t.get("status") not in ("pass", "fail", "error") or (t["status"] == "pass") != (c["verdict"] == "pass"):
-            fault("result: test %s has status %s for the verdict %s" % (t.get("name"), t.get("status"), c["verdict"]))
-    # What the reporter sends GitHub Classroom: "Points <sum of the scores>/<sum of the maxima>".
-    total = sum(t["score"] for t in tests)
-    if not close(total, report["points"]) or not close(result["max_score"], report["max_points"]):
+    runners = []
+    for r in outputs["runners"].split(","):
+        # The reporter reads <ID in capitals>_RESULTS; ids other than letters and digits make it
+        # print a wrong error (its issue 5).
+        if not re.fullmatch(r"[A-Za-z0-9]+", r):
+            fault("runner id %r: letters and digits only" % r)
+        elif r.upper() + "_RESULTS" not in env:
+            fault("$GITHUB_ENV has no %s_RESULTS for the runner %s" % (r.upper(), r))
+        else:
+            runners.append((r, json.loads(base64.b64decode(env[r.upper() + "_RESULTS"], validate=True))))
+    if len(runners) != len(set(r for r, _ in runners)) or not runners:
+        fault("runners: %s" % outputs["runners"])
+        return
+    # The property that makes the reporter's log say the points its notice records: one test a
+    # runner, scoring the runner's whole maximum when it passes and 0 otherwise.
+    for r, result in runners:
+        if result.get("version") != 1 or result.get("status") not in ("pass", "fail", "error"):
+            fault("runner %s: version 1 and status pass/fail/error, not %s" % (r, result))
+        tests = result.get("tests", [])
+        if len(tests) != 1:
+            fault("runner %s: %d tests; the reporter's log weighs them alike, whatever their scores" % (r, len(tests)))
+            continue
+        want = result.get("max_score") if tests[0].get("status") == "pass" else 0
+        if tests[0].get("score") != want:
+            fault("runner %s: the test scores %s, but the reporter's log counts it %s"
+                  % (r, tests[0].get("score"), want))
+    table, table_max, notice, notice_max = reporter_would_say(runners)
+    if table != notice or table_max != notice_max:
+        fault("the reporter's log would say %s/%s and its notice Points %s/%s" % (table, table_max, notice, notice_max))
+    if not close(notice, report["points"]) or not close(notice_max, report["max_points"]):
         fault("the reporter would say Points %s/%s; report.json has %s/%s"
-              % (total, result["max_score"], report["points"], report["max_points"]))
-    if (result["status"] == "pass") != report["passed"]:
-        fault("result: status %s, but report.json passed=%s" % (result["status"], report["passed"]))
+              % (notice, notice_max, report["points"], report["max_points"]))
+    # Each check in the report's order: one runner named as the check, or its two parts.
+    queue = list(runners)
+    for c in report["checks"]:
+        if queue and queue[0][1]["tests"][0].get("name") == c["title"]:
+            parts = queue[:1]
+        elif len(queue) >= 2 and all(p[1]["tests"][0].get("name", "").startswith(c["title"] + ": ") for p in queue[:2]):
+            parts = queue[:2]
+        else:
+            fault("no runner for the check %s" % c["title"])
+            return
+        del queue[:len(parts)]
+        if not close(sum(p[1]["tests"][0]["score"] for p in parts), c["points"]) or \
+                not close(sum(p[1]["max_score"] for p in parts), c["max_points"]):
+            fault("the check %s: its runners do not have its points %s/%s" % (c["title"], c["points"], c["max_points"]))
+        if any((p[1]["status"] == "pass") != (c["verdict"] == "pass") for p in parts):
+            fault("the check %s (%s): runners of status %s" % (c["title"], c["verdict"], [p[1]["status"] for p in parts]))
+    if queue:
+        fault("runners for no check: %s" % [r for r, _ in queue])
     if not close(outputs["points"], report["points"]) or not close(outputs["max-points"], report["max_points"]):
         fault("outputs points %s/%s, report %s/%s" % (outputs["points"], outputs["max-points"],
                                                       report["points"], report["max_points"]))

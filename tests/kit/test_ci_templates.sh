@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The CI and course-platform integrations (ci/README.md), each run as its platform runs it, in a
 # built student kit, with the platform's environment stood in for:
-#   GitHub Actions: the workflow's grading step, with GITHUB_ACTIONS, GITHUB_OUTPUT and
-#     GITHUB_STEP_SUMMARY pointed at temporary files; then its outputs decoded as GitHub
-#     Classroom's reporter decodes them.
+#   GitHub Actions: the workflow's grading step, with GITHUB_ACTIONS, GITHUB_OUTPUT, GITHUB_ENV and
+#     GITHUB_STEP_SUMMARY pointed at temporary files; then its runners decoded as GitHub
+#     Classroom's reporter decodes them, and its two totals (the log's, the notice's) compared.
 #   GitLab CI: the job's script, with GITLAB_CI; the coverage regex applied to its log as GitLab
 #     applies it; the JUnit report where the template says.
 #   Gradescope: the autograder zip's kit compared with the kit exported, its setup.sh and
@@ -41,8 +41,8 @@ $check gitlab "$kit/.gitlab-ci.yml"
 cmp -s "$kit/.github/workflows/grade.yml" "$source_dir/ci/github/grade.yml" || fail "the kit's workflow is not ci/github/grade.yml"
 cmp -s "$kit/.gitlab-ci.yml" "$source_dir/ci/gitlab-ci.yml" || fail "the kit's .gitlab-ci.yml is not ci/gitlab-ci.yml"
 broken=$work/broken.yml
-sed 's/GRADE_RESULTS/GRADE_RESULT/' "$source_dir/ci/github/grade.yml" >"$broken"
-! $check workflow "$broken" >/dev/null || fail "check_ci_files.py passed a reporter reading no results"
+sed 's/outputs.runners/outputs.result/' "$source_dir/ci/github/grade.yml" >"$broken"
+! $check workflow "$broken" >/dev/null || fail "check_ci_files.py passed a reporter reading no runners"
 sed 's/retention-days/keep-days/' "$source_dir/ci/github/grade.yml" >"$broken"
 ! $check workflow "$broken" >/dev/null || fail "check_ci_files.py passed an input upload-artifact has not"
 sed 's/when: always/when: on_success/' "$source_dir/ci/gitlab-ci.yml" >"$broken"
@@ -52,17 +52,34 @@ echo "== GitHub Actions: the grading step"
 gh=$work/github
 mkdir -p "$gh"
 : >"$gh/output"
+: >"$gh/env"
 : >"$gh/summary"
 run=$($check github-run "$kit/.github/workflows/grade.yml" grade)
-(cd "$kit" && env GITHUB_ACTIONS=true CI=true GITHUB_OUTPUT="$gh/output" GITHUB_STEP_SUMMARY="$gh/summary" \
+(cd "$kit" && env GITHUB_ACTIONS=true CI=true GITHUB_OUTPUT="$gh/output" GITHUB_ENV="$gh/env" GITHUB_STEP_SUMMARY="$gh/summary" \
   GITHUB_WORKSPACE="$kit" bash -e -c "$run") >"$gh/log" 2>&1 || { cat "$gh/log"; fail "the workflow's grading step failed"; }
-$check github-outputs "$gh/output" "$gh/summary" "$kit/grade-report" || { cat "$gh/output"; fail "GitHub's outputs"; }
+$check github-outputs "$gh/output" "$gh/env" "$gh/summary" "$kit/grade-report" ||
+  { cat "$gh/output"; fail "GitHub's outputs"; }
 grep -q '^SKINNING_SCORE: ' "$gh/log" || fail "no score line in the step's log"
 echo "   $(grep '^SKINNING_SCORE: ' "$gh/log")"
 # The check on outputs can fail: a result whose scores do not add up.
 sed 's/^points=.*/points=999/' "$gh/output" >"$work/output-broken"
-! $check github-outputs "$work/output-broken" "$gh/summary" "$kit/grade-report" >/dev/null ||
+! $check github-outputs "$work/output-broken" "$gh/env" "$gh/summary" "$kit/grade-report" >/dev/null ||
   fail "check_ci_files.py passed wrong points"
+# ... and the results all in one runner, as before issue 19: the reporter's log then weighs every
+# check alike and says other points than its notice (100/150 and 120/150 for a stage 4 failing).
+python3 - "$gh/output" "$gh/env" "$work/output-one-runner" "$work/env-one-runner" <<'PYTHON'
+import base64, json, sys
+output = dict(l.split("=", 1) for l in open(sys.argv[1]).read().split("\n") if l)
+env = dict(l.split("=", 1) for l in open(sys.argv[2]).read().split("\n") if l)
+results = [json.loads(base64.b64decode(env[r.upper() + "_RESULTS"])) for r in output["runners"].split(",")]
+one = {"version": 1, "status": "pass" if all(r["status"] == "pass" for r in results) else "fail",
+       "max_score": sum(r["max_score"] for r in results), "tests": [t for r in results for t in r["tests"]]}
+output["runners"] = "grade"
+open(sys.argv[3], "w").write("".join("%s=%s\n" % kv for kv in output.items()))
+open(sys.argv[4], "w").write("GRADE_RESULTS=%s\n" % base64.b64encode(json.dumps(one).encode()).decode())
+PYTHON
+! $check github-outputs "$work/output-one-runner" "$work/env-one-runner" "$gh/summary" "$kit/grade-report" >/dev/null ||
+  fail "check_ci_files.py passed all the checks in one runner"
 [ -f "$kit/grade-report/report.html" ] || fail "no report.html for the artifact"
 
 echo "== GitLab CI: the job's script and its coverage"

@@ -73,7 +73,7 @@ skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json PkgConfig::ARC
 skinning_test(test_intake LIBS grader_core PkgConfig::ARCHIVE)
 skinning_test(test_build_stages LIBS grader_core DEFINITIONS GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt")
 skinning_test(test_child_process LIBS grader_core)
-skinning_test(test_html_report LIBS nlohmann_json::nlohmann_json
+skinning_test(test_html_report LIBS grader_report nlohmann_json::nlohmann_json
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" BUILD_DIR="${CMAKE_BINARY_DIR}"
   SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_shader_cache LIBS grader_core)

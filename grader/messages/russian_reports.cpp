@@ -99,10 +99,7 @@ constexpr translation entries[] = {
     {"the totals' histogram", "гистограмма итогов"},
     {"the share of the class that failed each check", "доля группы, не прошедшей каждую проверку"},
     {"Student", "Студент"},
-    {"Name", "Имя"},
-    {"Id", "Номер"},
     {"Status", "Статус"},
-    {"First diagnosis", "Первая ошибка"},
     {"(late)", "(с опозданием)"},
     {"passed", "пройдено"},
     {"failed", "не пройдено"},
@@ -111,10 +108,14 @@ constexpr translation entries[] = {
      "доля баллов (столбец — десятая часть; 100% в последнем)"},
     {"The share of the class that did not pass each check", "Доля группы, не прошедшей каждую проверку"},
     {"{0} of {1} ({2}%)", "{0} из {1} ({2}%)"},
+    {"Each check's points, coloured by its verdict:", "Баллы за каждую проверку, цветом — её итог:"},
+    {"The hidden check's points are framed with dashes, after the public check's.",
+     "Баллы скрытой проверки — в пунктирной рамке, после баллов открытой."},
+    {"Under each student who did not pass: the first check to fix.",
+     "Под каждым студентом, не прошедшим все проверки, — что исправить сначала."},
 
     // class_tables.cpp: class.md ("student" is above) and Moodle's feedback comments
     {"points", "баллы"},
-    {"{0} (hidden): {1}/{2}.", "{0} (скрытая проверка): {1}/{2}."},
     {"First to fix: {0}", "Исправьте сначала: {0}"},
 
     // gradescope_results.cpp, prairielearn_results.cpp, classroom_results.cpp

@@ -24,16 +24,11 @@ std::string grade_text(const grade_report& report, double max_grade) {
 }
 
 // The feedback a platform shows the student, in the report language: the points of each check,
-// then what to look at first.
+// then what to look at first. A hidden check's title says it is hidden already (combine_hidden).
 std::string feedback(const grade_report& report) {
-    std::string text =
-        display::format_points(report.points()) + "/" + display::format_points(report.max_points()) + ".";
-    for (const auto& c : report.checks) {
-        const std::string points = display::format_points(c.points),
-                          max = display::format_points(c.max_points);
-        text += " " + (c.hidden ? tr("{0} (hidden): {1}/{2}.", {c.title, points, max})
-                                : c.title + ": " + points + "/" + max + ".");
-    }
+    std::string text = display::format_score(report.points(), report.max_points()) + ".";
+    for (const auto& c : report.checks)
+        text += " " + display::one_line(c.title) + ": " + display::format_score(c.points, c.max_points) + ".";
     const std::string first = first_diagnosis(report);
     return first.empty() ? text : text + " " + tr("First to fix: {0}", {first});
 }

@@ -76,17 +76,39 @@ pre { background: #f7f7f7; padding: 0.5em; overflow-x: auto; white-space: pre-wr
 .view { width: 192px; height: 192px; overflow: hidden; border: 1px solid #ccc; }
 .view img { height: 192px; transform-origin: 0 0; }
 .strip img.sheet { max-width: 100%; display: block; margin: 0.3em 0; }
-#class { width: 100%; } #class th, #class td { padding: 0.3em 0.45em; }
 th.sortable { cursor: pointer; } th.sortable::after { content: " \2195"; color: #999; }
-.pictures img { margin-right: 1.5em; vertical-align: top; }
+th.sortable[data-order="up"]::after { content: " \25B2"; color: #555; }
+th.sortable[data-order="down"]::after { content: " \25BC"; color: #555; }
+.pictures img { margin-right: 1.5em; vertical-align: top; max-width: 100%; height: auto; }
+body.class-page { max-width: 120em; padding: 0 0.75em; } #class { width: 100%; }
+#class th, #class td { padding: 0.25em 0.3em; }
+#class th { white-space: normal; vertical-align: bottom; }
+#class th.check { font-size: 0.85em; text-align: center; overflow-wrap: anywhere; padding: 0.25em 0.2em; }
+#class td.student { min-width: 7em; overflow-wrap: break-word; }
+#class .id, #class .late { color: #666; font-size: 0.85em; }
+#class td.num { white-space: nowrap; }
+#class td.check { text-align: center; white-space: nowrap; padding: 0.25em 0.2em; }
+#class tbody { border-top: 2px solid #bbb; }
+#class tbody:nth-of-type(even) { background: #f8f8f8; }
+#class tbody.row-pass td.student { border-left: 4px solid #2e9e4a; } #class tbody.row-fail td.student { border-left: 4px solid #c62828; }
+#class tbody.row-error td.student { border-left: 4px solid #8e24aa; }
+#class tr.diagnosis td { font-size: 0.9em; color: #444; overflow-wrap: anywhere; }
+#class tr.diagnosis div { display: -webkit-box; -webkit-box-orient: vertical; -webkit-line-clamp: 3; line-clamp: 3; overflow: hidden; }
+.pt { display: inline-block; min-width: 2.1em; padding: 0 0.1em; margin: 1px; font-size: 0.85em; border: 1px solid transparent; border-radius: 3px; text-align: center; white-space: nowrap; font-variant-numeric: tabular-nums; }
+.pt.pass { background: #e0f2e4; color: #17692b; } .pt.fail { background: #f9dede; color: #a11d1d; }
+.pt.not_implemented { background: #fbefd0; color: #8a5a00; } .pt.error { background: #f1e0f6; color: #7b1fa2; }
+.pt.max, .pt.none { background: #ececec; color: #444; font-weight: normal; } .pt.hidden { border: 1px dashed currentColor; }
+.legend .pt { min-width: 0; padding: 0 0.4em; }
 )css";
 
 // The page's words are in the report language; its lang attribute says which ("en", "ru").
-std::string page_start(const std::string& title) {
+// `body_class`: "class-page" for the class's index, wider than a student's page.
+std::string page_start(const std::string& title, const std::string& body_class = "") {
     return "<!DOCTYPE html>\n<html lang=\"" + std::string(to_string(report_language())) +
            "\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" "
            "content=\"width=device-width, initial-scale=1\">\n<title>" +
-           html(title) + "</title>\n<style>" + style + "</style>\n</head>\n<body>\n";
+           html(title) + "</title>\n<style>" + style + "</style>\n</head>\n<body" +
+           (body_class.empty() ? "" : " class=\"" + body_class + "\"") + ">\n";
 }
 
 std::string check_anchor(const check_result& c) {
@@ -300,6 +322,86 @@ std::string student_page(const grade_report& report, const std::string& class_in
     return p + "</body>\n</html>\n";
 }
 
+namespace {
+
+const check_result* find_check(const grade_report& report, const std::string& id) {
+    for (const check_result& c : report.checks)
+        if (c.id == id) return &c;
+    return nullptr;
+}
+
+// The first report's result of check `id`, for what every report says alike (title, max points).
+const check_result* first_check(const std::vector<class_row>& rows, const std::string& id) {
+    for (const class_row& r : rows)
+        if (const check_result* c = find_check(r.report, id)) return c;
+    return nullptr;
+}
+
+// A check's title for the class's pages; its id when no report has the check.
+std::string check_title(const std::vector<class_row>& rows, const std::string& id) {
+    const check_result* c = first_check(rows, id);
+    return c ? display::one_line(c->title) : id;
+}
+
+// A column of the class's table: a check and the hidden check graded from it, which
+// core/hidden_checks.cpp names "<id>.hidden" (either may be missing), under the public check's title.
+struct check_column {
+    std::string base, public_id, hidden_id, title;
+};
+
+std::vector<check_column> check_columns(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
+    const std::string mark = ".hidden";
+    std::vector<check_column> columns;
+    for (const std::string& id : ids) {
+        const bool hidden = id.size() > mark.size() && id.ends_with(mark);
+        const std::string base = hidden ? id.substr(0, id.size() - mark.size()) : id;
+        auto column = std::find_if(columns.begin(), columns.end(),
+                                   [&](const check_column& c) { return c.base == base; });
+        if (column == columns.end()) column = columns.insert(columns.end(), check_column{base, "", "", ""});
+        (hidden ? column->hidden_id : column->public_id) = id;
+    }
+    for (check_column& c : columns) {
+        const check_result* shown = first_check(rows, c.public_id);
+        if (!shown) shown = first_check(rows, c.hidden_id);
+        c.title = shown ? display::one_line(shown->title) : c.base;
+    }
+    return columns;
+}
+
+// A check's points in its cell, coloured by its verdict, and all it says on hover; a dash where
+// the check did not run.
+std::string points_mark(const check_result* c, bool hidden) {
+    const std::string frame = hidden ? " hidden" : "";
+    if (!c) return "<span class=\"pt none" + frame + "\">-</span>";
+    return "<span class=\"pt " + verdict_class(c->outcome) + frame + "\" title=\"" +
+           html(display::one_line(c->title) + ": " + display::format_score(c->points, c->max_points) + ", " +
+                verdict_words(c->outcome)) +
+           "\">" + html(display::format_points(c->points)) + "</span>";
+}
+
+// failures.svg's size: room on the left for the longest title, and a bar for each check.
+struct failures_picture {
+    int label_width = 0, width = 0, height = 0;
+};
+
+failures_picture failures_size(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
+    std::size_t longest = 0; // in characters: 12 px sans-serif averages under 8 px for both alphabets
+    for (const std::string& id : ids) {
+        const std::string title = check_title(rows, id);
+        std::size_t characters = 0;
+        for (std::string_view t = title; !t.empty(); ++characters)
+            t.remove_prefix(std::max<std::size_t>(1, display::next_utf8(t).length));
+        longest = std::max(longest, characters);
+    }
+    failures_picture f;
+    f.label_width = std::max(100, static_cast<int>(8 * longest));
+    f.width = f.label_width + 10 + 300 + 110;
+    f.height = 30 + 24 * static_cast<int>(ids.size());
+    return f;
+}
+
+} // namespace
+
 std::string totals_histogram_svg(const std::vector<class_row>& rows) {
     std::vector<int> bins(10, 0);
     for (const class_row& r : rows) {
@@ -327,20 +429,20 @@ std::string totals_histogram_svg(const std::vector<class_row>& rows) {
 }
 
 std::string failure_shares_svg(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
-    const double bar_width = 300, left = 110;
-    const int height = 30 + 24 * static_cast<int>(ids.size());
-    std::string s = svg_start(560, height, tr("The share of the class that did not pass each check"));
+    const failures_picture size = failures_size(rows, ids);
+    const double bar_width = 300, left = size.label_width + 10;
+    std::string s = svg_start(size.width, size.height, tr("The share of the class that did not pass each check"));
     for (std::size_t k = 0; k < ids.size(); ++k) {
         int failed = 0, graded = 0;
         for (const class_row& r : rows)
-            for (const check_result& c : r.report.checks)
-                if (c.id == ids[k]) ++graded, failed += c.outcome == verdict::pass ? 0 : 1;
+            if (const check_result* c = find_check(r.report, ids[k]))
+                ++graded, failed += c->outcome == verdict::pass ? 0 : 1;
         const double share = graded == 0 ? 0 : static_cast<double>(failed) / graded, y = 10 + 24.0 * k;
         s +=
             "<text x=\"" + fixed(left - 8, 1) + "\" y=\"" + fixed(y + 14, 1) + "\" text-anchor=\"end\">" +
-            html(ids[k]) + "</text>\n<rect x=\"" + fixed(left, 1) + "\" y=\"" + fixed(y, 1) + "\" width=\"" +
-            fixed(bar_width, 1) + "\" height=\"18\" fill=\"#eee\"/>\n<rect x=\"" + fixed(left, 1) +
-            "\" y=\"" + fixed(y, 1) + "\" width=\"" + fixed(bar_width * share, 1) +
+            html(check_title(rows, ids[k])) + "</text>\n<rect x=\"" + fixed(left, 1) + "\" y=\"" +
+            fixed(y, 1) + "\" width=\"" + fixed(bar_width, 1) + "\" height=\"18\" fill=\"#eee\"/>\n<rect x=\"" +
+            fixed(left, 1) + "\" y=\"" + fixed(y, 1) + "\" width=\"" + fixed(bar_width * share, 1) +
             "\" height=\"18\" fill=\"#d65c5c\"/>\n"
             "<text x=\"" +
             fixed(left + bar_width + 8, 1) + "\" y=\"" + fixed(y + 14, 1) + "\">" +
@@ -351,62 +453,108 @@ std::string failure_shares_svg(const std::vector<class_row>& rows, const std::ve
 }
 
 std::string class_index_page(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
-    std::string p = page_start(tr("Class results"));
+    std::string p = page_start(tr("Class results"), "class-page");
     int passed = 0;
     for (const class_row& r : rows) passed += class_status(r.report) == "passed" ? 1 : 0;
+    const failures_picture failures = failures_size(rows, ids);
     p += "<h1>" + tr("Class results") + "</h1>\n<p class=\"meta\">" +
          tr("{0}, {1} with every check passed.",
             {plural(static_cast<long long>(rows.size()), "{0} submissions|{0} submissions"),
              std::to_string(passed)}) +
          " " + tr("Click a column's heading to sort by it.") +
          "</p>\n<p class=\"pictures\"><img src=\"histogram.svg\" width=\"460\" height=\"260\" alt=\"" +
-         tr("the totals' histogram") + "\"><img src=\"failures.svg\" width=\"560\" height=\"" +
-         std::to_string(30 + 24 * ids.size()) + "\" alt=\"" +
+         tr("the totals' histogram") + "\"><img src=\"failures.svg\" width=\"" +
+         std::to_string(failures.width) + "\" height=\"" + std::to_string(failures.height) + "\" alt=\"" +
          tr("the share of the class that failed each check") + "\"></p>\n";
-    // Names and ids only where a platform gave them: else the student's folder says it all.
-    const bool named =
-        std::any_of(rows.begin(), rows.end(), [](const class_row& r) { return !r.id.empty(); });
-    p += "<table id=\"class\">\n<thead><tr><th class=\"sortable\">" + tr("Student") + "</th>" +
-         (named ? "<th class=\"sortable\">" + tr("Name") + "</th><th class=\"sortable\">" + tr("Id") + "</th>"
-                : std::string()) +
-         "<th class=\"sortable num\">" + tr("Points") + "</th>";
-    for (const std::string& id : ids) p += "<th class=\"sortable num\">" + html(id) + "</th>";
-    p += "<th class=\"sortable\">" + tr("Status") + "</th><th class=\"sortable\">" + tr("First diagnosis") +
-         "</th></tr></thead>\n<tbody>\n";
-    for (const class_row& r : rows) {
-        const std::string status = class_status(r.report);
-        const std::string diagnosis = first_diagnosis(r.report);
-        p += "<tr class=\"" +
-             std::string(status == "passed"  ? "pass"
-                         : status == "error" ? "error"
-                                             : "fail") +
-             "\"><td><a href=\"" + url_part(r.key) + "/report.html\">" + html(r.key) + "</a>" +
-             (r.late ? " " + tr("(late)") : std::string()) + "</td>" +
-             (named ? "<td>" + html(r.name) + "</td><td>" + html(r.id) + "</td>" : std::string()) +
-             "<td class=\"num\" data-sort=\"" + fixed(r.report.points(), 4) + "\">" +
-             html(display::format_score(r.report.points(), r.report.max_points())) + "</td>";
-        for (const std::string& id : ids) {
-            std::string cell, sort = "-1"; // a check not run sorts below zero
-            for (const check_result& c : r.report.checks)
-                if (c.id == id) cell = display::format_points(c.points), sort = fixed(c.points, 4);
-            p +=
-                "<td class=\"num\" data-sort=\"" + sort + "\">" + (cell.empty() ? "-" : html(cell)) + "</td>";
-        }
-        p += "<td>" + html(status_words(status)) + "</td><td>" + html(diagnosis) + "</td></tr>\n";
+    const std::vector<check_column> columns = check_columns(rows, ids);
+    // Everyone's total out of the same most (as a class graded with one config is): said once, above.
+    const bool one_max = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const class_row& r) {
+        return r.report.max_points() == rows[0].report.max_points();
+    });
+    const bool any_hidden = std::any_of(columns.begin(), columns.end(),
+                                        [](const check_column& c) { return !c.hidden_id.empty(); });
+    // The legend: the verdicts' colours, as the cells show them.
+    p += "<p class=\"legend\">" + tr("Each check's points, coloured by its verdict:");
+    for (verdict v : {verdict::pass, verdict::fail, verdict::not_implemented, verdict::error})
+        p += " <span class=\"pt " + verdict_class(v) + "\">" + html(verdict_words(v)) + "</span>";
+    p += std::string(any_hidden ? " " + tr("The hidden check's points are framed with dashes, after the "
+                                           "public check's.")
+                                : "") +
+         " " + tr("Under each student who did not pass: the first check to fix.") + "</p>\n";
+
+    p += "<table id=\"class\">\n<thead><tr><th class=\"sortable\" data-column=\"student\">" + tr("Student") +
+         "</th><th class=\"sortable num\" data-column=\"points\">" + tr("Points") +
+         (one_max ? "<br><span class=\"pt max\">" + html(display::format_points(rows[0].report.max_points())) +
+                        "</span>"
+                  : "") +
+         "</th>";
+    for (const check_column& c : columns) {
+        std::string max, max_words; // the most points of each part, as the cells show theirs
+        for (const std::string* id : {&c.public_id, &c.hidden_id})
+            if (const check_result* check = first_check(rows, *id)) {
+                const std::string points = display::format_points(check->max_points);
+                max += "<span class=\"pt max" + std::string(id == &c.hidden_id ? " hidden" : "") + "\">" +
+                       html(points) + "</span>";
+                max_words += (max_words.empty() ? "" : " + ") + points;
+            }
+        p += "<th class=\"sortable check\" data-column=\"" + html(c.base) +
+             "\" title=\"" + html(c.title + (max_words.empty() ? "" : ": " + max_words)) + "\"><span class=\"title\">" +
+             html(c.title) + "</span>" +
+             (max.empty() ? "" : "<br>" + max) + "</th>";
     }
-    p += "</tbody>\n</table>\n";
-    // Sorting: numbers by their data-sort value, text alphabetically; a second click reverses.
+    p += "<th class=\"sortable\" data-column=\"status\">" + tr("Status") + "</th></tr></thead>\n";
+    for (const class_row& r : rows) {
+        const std::string status = class_status(r.report), diagnosis = first_diagnosis(r.report);
+        const std::string shown = r.name.empty() ? r.key : r.name;
+        const char* tone = status == "passed" ? "pass" : status == "error" ? "error" : "fail";
+        p += "<tbody class=\"row-" + std::string(tone) + "\"><tr><td class=\"student\"" +
+             (diagnosis.empty() ? "" : " rowspan=\"2\"") + " data-name=\"" + html(shown) + "\"><a href=\"" +
+             url_part(r.key) + "/report.html\">" + html(shown) + "</a>" +
+             (r.name.empty() || r.id.empty() ? "" : " <span class=\"id\">" + html(r.id) + "</span>") +
+             (r.late ? " <span class=\"late\">" + tr("(late)") + "</span>" : std::string()) +
+             "</td><td class=\"num\" data-sort=\"" + fixed(r.report.points(), 4) + "\">" +
+             html(one_max ? display::format_points(r.report.points())
+                          : display::format_score(r.report.points(), r.report.max_points())) +
+             "</td>";
+        for (const check_column& c : columns) {
+            double sum = 0;
+            bool any = false;
+            std::string cell;
+            for (const std::string* id : {&c.public_id, &c.hidden_id}) {
+                if (id->empty()) continue;
+                const check_result* check = find_check(r.report, *id);
+                cell += points_mark(check, id == &c.hidden_id);
+                if (check) sum += check->points, any = true;
+            }
+            // A check not run sorts below zero.
+            p += "<td class=\"check\" data-sort=\"" + (any ? fixed(sum, 4) : std::string("-1")) + "\">" +
+                 (any ? cell : "-") + "</td>";
+        }
+        p += "<td class=\"status " + std::string(tone) + "\" data-sort=\"" +
+             (status == "error" ? "0" : status == "failed" ? "1" : "2") + "\">" + html(status_words(status)) +
+             "</td></tr>\n";
+        if (!diagnosis.empty())
+            p += "<tr class=\"diagnosis\"><td colspan=\"" + std::to_string(columns.size() + 2) +
+                 "\"><div title=\"" + html(diagnosis) + "\">" + html(diagnosis) + "</div></td></tr>\n";
+        p += "</tbody>\n";
+    }
+    p += "</table>\n";
+    // Sorting: each student's rows (a <tbody>) move together; numbers by their data-sort value, names
+    // and words by the page language's collation (Ё beside Е, "10" after "9"); a second click reverses.
     p += "<script>\n(function () {\n  var table = document.getElementById('class');\n"
-         "  table.querySelectorAll('th').forEach(function (th, column) {\n"
+         "  var words = new Intl.Collator(document.documentElement.lang, {numeric: true, sensitivity: 'base'});\n"
+         "  var headings = table.tHead.querySelectorAll('th');\n"
+         "  headings.forEach(function (th, column) {\n"
          "    th.addEventListener('click', function () {\n"
-         "      var rows = Array.from(table.tBodies[0].rows), up = th.dataset.order !== 'up';\n"
-         "      table.querySelectorAll('th').forEach(function (h) { delete h.dataset.order; });\n"
+         "      var up = th.dataset.order !== 'up';\n"
+         "      headings.forEach(function (h) { delete h.dataset.order; });\n"
          "      th.dataset.order = up ? 'up' : 'down';\n"
-         "      function key(row) { var c = row.cells[column]; return c.dataset.sort !== undefined ?\n"
-         "        parseFloat(c.dataset.sort) : c.textContent.toLowerCase(); }\n"
-         "      rows.sort(function (a, b) { var x = key(a), y = key(b);\n"
-         "        return (x < y ? -1 : x > y ? 1 : 0) * (up ? 1 : -1); });\n"
-         "      rows.forEach(function (row) { table.tBodies[0].appendChild(row); });\n"
+         "      function key(body) { var c = body.rows[0].cells[column];\n"
+         "        return c.dataset.sort !== undefined ? parseFloat(c.dataset.sort) : (c.dataset.name || c.textContent); }\n"
+         "      var bodies = Array.from(table.tBodies);\n"
+         "      bodies.sort(function (a, b) { var x = key(a), y = key(b);\n"
+         "        return (typeof x === 'number' ? x - y : words.compare(x, y)) * (up ? 1 : -1); });\n"
+         "      bodies.forEach(function (body) { table.appendChild(body); });\n"
          "    });\n  });\n})();\n</script>\n";
     return p + "</body>\n</html>\n";
 }

@@ -3,6 +3,8 @@
 // not UTF-8, newlines. Each format must stay well-formed, say the same things, and be deterministic.
 
 #include "core/report.hpp"
+#include "messages/language.hpp"
+#include "messages/translate.hpp"
 #include "report/class_tables.hpp"
 #include "report/console.hpp"
 #include "report/display_text.hpp"
@@ -684,7 +686,9 @@ TEST(ClassTables, TheIndexLinksEachStudentAndDrawsTheClass) {
     const std::string page = grader::class_index_page(rows, {"stage1"});
     EXPECT_THAT(page, HasSubstr("<a href=\"a%20b%23c/report.html\">a b#c</a>"));
     EXPECT_THAT(page, HasSubstr("<a href=\"%3Cx%3E/report.html\">&lt;x&gt;</a>"));
-    EXPECT_THAT(page, Not(HasSubstr("<th class=\"sortable\">Id</th>"))) << "no platform gave ids";
+    EXPECT_THAT(page, Not(HasSubstr("class=\"id\""))) << "no platform gave ids";
+    EXPECT_THAT(page, HasSubstr("<span class=\"title\">Stage 1. <br>Static pose</span>"))
+        << "the title, not the id";
     EXPECT_THAT(page, HasSubstr("<img src=\"histogram.svg\""));
     EXPECT_THAT(page, HasSubstr("2 submissions, 1 with every check passed"));
     EXPECT_THAT(grader::failure_shares_svg(rows, {"stage1"}), HasSubstr(">1 of 2 (50%)</text>"));
@@ -692,5 +696,49 @@ TEST(ClassTables, TheIndexLinksEachStudentAndDrawsTheClass) {
     EXPECT_THAT(histogram, HasSubstr("text-anchor=\"middle\">1</text>")); // a bar of one, twice
     const std::vector<grader::class_row> with_ids{
         row("Jane Doe_101", "Jane Doe", "101", "moodle", 5, verdict::fail)};
-    EXPECT_THAT(grader::class_index_page(with_ids, {"stage1"}), HasSubstr("<td>Jane Doe</td><td>101</td>"));
+    EXPECT_THAT(grader::class_index_page(with_ids, {"stage1"}),
+                HasSubstr(">Jane Doe</a> <span class=\"id\">101</span>"));
+}
+
+// A hidden check shares its stage's column (core/hidden_checks.cpp names it "<id>.hidden"): one
+// heading, the stage's title, and both points in the student's cell, the hidden one framed.
+TEST(ClassTables, TheIndexPutsAHiddenCheckInItsStagesColumn) {
+    grader::class_row r = row("ann", "ann", "", "folder", 20, verdict::pass);
+    check_result hidden{
+        "stage1.hidden", "Stage 1. Static pose (hidden)", 2.5, 10, verdict::fail, "bone 3", {}};
+    hidden.hidden = true;
+    r.report.checks.push_back(hidden);
+    const std::string page = grader::class_index_page({r}, {"stage1", "stage1.hidden"});
+    EXPECT_THAT(page, HasSubstr("<th class=\"sortable check\" data-column=\"stage1\""));
+    EXPECT_THAT(page, Not(HasSubstr("data-column=\"stage1.hidden\"")));
+    EXPECT_THAT(page, HasSubstr("<span class=\"pt max\">100</span><span class=\"pt max hidden\">10</span>"));
+    EXPECT_THAT(page, HasSubstr("<td class=\"check\" data-sort=\"22.5000\"><span class=\"pt pass\""));
+    EXPECT_THAT(page,
+                HasSubstr("<span class=\"pt fail hidden\" title=\"Stage 1. Static pose (hidden): 2.5/10, "
+                          "fail\">2.5</span>"));
+    EXPECT_THAT(page, HasSubstr("<tr class=\"diagnosis\"><td colspan=\"3\"><div title=\"Stage 1. Static pose "
+                                "(hidden): bone 3\">"));
+    // The failures' picture names the checks by their titles too.
+    EXPECT_THAT(grader::failure_shares_svg({r}, {"stage1", "stage1.hidden"}),
+                HasSubstr(">Stage 1. Static pose (hidden)</text>"));
+}
+
+// Moodle's feedback lists each check by its title, which for a hidden check already says so
+// (combine_hidden): "(hidden)" once, in either language.
+TEST(ClassTables, MoodleFeedbackSaysHiddenOnceForAHiddenCheck) {
+    for (const grader::language language : {grader::language::en, grader::language::ru}) {
+        grader::set_report_language(language);
+        grader::class_row r = row("Jane Doe_101", "Jane Doe", "101", "moodle", 20, verdict::pass);
+        r.report.checks[0].title = grader::tr("Stage 1. Static pose");
+        check_result hidden = r.report.checks[0];
+        hidden.id += ".hidden";
+        hidden.title = grader::tr("{0} (hidden)", {hidden.title});
+        hidden.points = 7.5, hidden.max_points = 10, hidden.hidden = true;
+        r.report.checks.push_back(hidden);
+        const std::string mark = hidden.title.substr(r.report.checks[0].title.size());
+        const std::string csv = grader::moodle_worksheet({r}, {0, "", "now"});
+        EXPECT_THAT(csv, HasSubstr(" " + hidden.title + ": 7.5/10.")) << csv;
+        EXPECT_EQ(csv.find(mark), csv.rfind(mark)) << csv;
+    }
+    grader::set_report_language(grader::language::en);
 }

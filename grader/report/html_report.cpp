@@ -349,7 +349,8 @@ struct check_column {
     std::string base, public_id, hidden_id, title;
 };
 
-std::vector<check_column> check_columns(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
+std::vector<check_column> check_columns(const std::vector<class_row>& rows,
+                                        const std::vector<std::string>& ids) {
     const std::string mark = ".hidden";
     std::vector<check_column> columns;
     for (const std::string& id : ids) {
@@ -366,6 +367,14 @@ std::vector<check_column> check_columns(const std::vector<class_row>& rows, cons
         c.title = shown ? display::one_line(shown->title) : c.base;
     }
     return columns;
+}
+
+// A title in a narrow heading: a short label ("Stage 1.", "Задание 1.", up to 32 bytes) on a line of
+// its own, above "Static pose"; the text stays the title, the break is markup.
+std::string heading_lines(const std::string& title) {
+    const std::size_t number = title.find(". ");
+    if (number == std::string::npos || number > 32) return html(title);
+    return html(title.substr(0, number + 2)) + "<br>" + html(title.substr(number + 2));
 }
 
 // A check's points in its cell, coloured by its verdict, and all it says on hover; a dash where
@@ -431,7 +440,8 @@ std::string totals_histogram_svg(const std::vector<class_row>& rows) {
 std::string failure_shares_svg(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
     const failures_picture size = failures_size(rows, ids);
     const double bar_width = 300, left = size.label_width + 10;
-    std::string s = svg_start(size.width, size.height, tr("The share of the class that did not pass each check"));
+    std::string s =
+        svg_start(size.width, size.height, tr("The share of the class that did not pass each check"));
     for (std::size_t k = 0; k < ids.size(); ++k) {
         int failed = 0, graded = 0;
         for (const class_row& r : rows)
@@ -441,8 +451,9 @@ std::string failure_shares_svg(const std::vector<class_row>& rows, const std::ve
         s +=
             "<text x=\"" + fixed(left - 8, 1) + "\" y=\"" + fixed(y + 14, 1) + "\" text-anchor=\"end\">" +
             html(check_title(rows, ids[k])) + "</text>\n<rect x=\"" + fixed(left, 1) + "\" y=\"" +
-            fixed(y, 1) + "\" width=\"" + fixed(bar_width, 1) + "\" height=\"18\" fill=\"#eee\"/>\n<rect x=\"" +
-            fixed(left, 1) + "\" y=\"" + fixed(y, 1) + "\" width=\"" + fixed(bar_width * share, 1) +
+            fixed(y, 1) + "\" width=\"" + fixed(bar_width, 1) +
+            "\" height=\"18\" fill=\"#eee\"/>\n<rect x=\"" + fixed(left, 1) + "\" y=\"" + fixed(y, 1) +
+            "\" width=\"" + fixed(bar_width * share, 1) +
             "\" height=\"18\" fill=\"#d65c5c\"/>\n"
             "<text x=\"" +
             fixed(left + bar_width + 8, 1) + "\" y=\"" + fixed(y + 14, 1) + "\">" +
@@ -484,8 +495,8 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
 
     p += "<table id=\"class\">\n<thead><tr><th class=\"sortable\" data-column=\"student\">" + tr("Student") +
          "</th><th class=\"sortable num\" data-column=\"points\">" + tr("Points") +
-         (one_max ? "<br><span class=\"pt max\">" + html(display::format_points(rows[0].report.max_points())) +
-                        "</span>"
+         (one_max ? "<br><span class=\"pt max\">" +
+                        html(display::format_points(rows[0].report.max_points())) + "</span>"
                   : "") +
          "</th>";
     for (const check_column& c : columns) {
@@ -497,10 +508,9 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
                        html(points) + "</span>";
                 max_words += (max_words.empty() ? "" : " + ") + points;
             }
-        p += "<th class=\"sortable check\" data-column=\"" + html(c.base) +
-             "\" title=\"" + html(c.title + (max_words.empty() ? "" : ": " + max_words)) + "\"><span class=\"title\">" +
-             html(c.title) + "</span>" +
-             (max.empty() ? "" : "<br>" + max) + "</th>";
+        p += "<th class=\"sortable check\" data-column=\"" + html(c.base) + "\" title=\"" +
+             html(c.title + (max_words.empty() ? "" : ": " + max_words)) + "\"><span class=\"title\">" +
+             heading_lines(c.title) + "</span>" + (max.empty() ? "" : "<br>" + max) + "</th>";
     }
     p += "<th class=\"sortable\" data-column=\"status\">" + tr("Status") + "</th></tr></thead>\n";
     for (const class_row& r : rows) {
@@ -531,8 +541,10 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
                  (any ? cell : "-") + "</td>";
         }
         p += "<td class=\"status " + std::string(tone) + "\" data-sort=\"" +
-             (status == "error" ? "0" : status == "failed" ? "1" : "2") + "\">" + html(status_words(status)) +
-             "</td></tr>\n";
+             (status == "error"    ? "0"
+              : status == "failed" ? "1"
+                                   : "2") +
+             "\">" + html(status_words(status)) + "</td></tr>\n";
         if (!diagnosis.empty())
             p += "<tr class=\"diagnosis\"><td colspan=\"" + std::to_string(columns.size() + 2) +
                  "\"><div title=\"" + html(diagnosis) + "\">" + html(diagnosis) + "</div></td></tr>\n";
@@ -542,7 +554,8 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
     // Sorting: each student's rows (a <tbody>) move together; numbers by their data-sort value, names
     // and words by the page language's collation (Ё beside Е, "10" after "9"); a second click reverses.
     p += "<script>\n(function () {\n  var table = document.getElementById('class');\n"
-         "  var words = new Intl.Collator(document.documentElement.lang, {numeric: true, sensitivity: 'base'});\n"
+         "  var words = new Intl.Collator(document.documentElement.lang, {numeric: true, sensitivity: "
+         "'base'});\n"
          "  var headings = table.tHead.querySelectorAll('th');\n"
          "  headings.forEach(function (th, column) {\n"
          "    th.addEventListener('click', function () {\n"
@@ -550,7 +563,8 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
          "      headings.forEach(function (h) { delete h.dataset.order; });\n"
          "      th.dataset.order = up ? 'up' : 'down';\n"
          "      function key(body) { var c = body.rows[0].cells[column];\n"
-         "        return c.dataset.sort !== undefined ? parseFloat(c.dataset.sort) : (c.dataset.name || c.textContent); }\n"
+         "        return c.dataset.sort !== undefined ? parseFloat(c.dataset.sort) : (c.dataset.name || "
+         "c.textContent); }\n"
          "      var bodies = Array.from(table.tBodies);\n"
          "      bodies.sort(function (a, b) { var x = key(a), y = key(b);\n"
          "        return (typeof x === 'number' ? x - y : words.compare(x, y)) * (up ? 1 : -1); });\n"

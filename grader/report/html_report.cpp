@@ -553,23 +553,30 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
     p += "</table>\n";
     // Sorting: each student's rows (a <tbody>) move together; numbers by their data-sort value, names
     // and words by the page language's collation (Ё beside Е, "10" after "9"); a second click reverses.
-    p += "<script>\n(function () {\n  var table = document.getElementById('class');\n"
-         "  var words = new Intl.Collator(document.documentElement.lang, {numeric: true, sensitivity: "
-         "'base'});\n"
+    p += "<script>\n(function () {\n"
+         "  var table = document.getElementById('class');\n"
+         "  var lang = document.documentElement.lang;\n"
+         "  var words = new Intl.Collator(lang, {numeric: true, sensitivity: 'base'});\n"
          "  var headings = table.tHead.querySelectorAll('th');\n"
          "  headings.forEach(function (th, column) {\n"
          "    th.addEventListener('click', function () {\n"
          "      var up = th.dataset.order !== 'up';\n"
          "      headings.forEach(function (h) { delete h.dataset.order; });\n"
          "      th.dataset.order = up ? 'up' : 'down';\n"
-         "      function key(body) { var c = body.rows[0].cells[column];\n"
-         "        return c.dataset.sort !== undefined ? parseFloat(c.dataset.sort) : (c.dataset.name || "
-         "c.textContent); }\n"
+         "      function key(body) {\n"
+         "        var c = body.rows[0].cells[column];\n"
+         "        if (c.dataset.sort !== undefined) return parseFloat(c.dataset.sort);\n"
+         "        return c.dataset.name || c.textContent;\n"
+         "      }\n"
          "      var bodies = Array.from(table.tBodies);\n"
-         "      bodies.sort(function (a, b) { var x = key(a), y = key(b);\n"
-         "        return (typeof x === 'number' ? x - y : words.compare(x, y)) * (up ? 1 : -1); });\n"
+         "      bodies.sort(function (a, b) {\n"
+         "        var x = key(a), y = key(b);\n"
+         "        return (typeof x === 'number' ? x - y : words.compare(x, y)) * (up ? 1 : -1);\n"
+         "      });\n"
          "      bodies.forEach(function (body) { table.appendChild(body); });\n"
-         "    });\n  });\n})();\n</script>\n";
+         "    });\n"
+         "  });\n"
+         "})();\n</script>\n";
     return p + "</body>\n</html>\n";
 }
 

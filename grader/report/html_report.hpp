@@ -3,9 +3,10 @@
 // stages with points, verdict, diagnosis and details; the reference's, the student's and the
 // difference frames at each set time; the animation strip, both programs side by side; the easing
 // curve over the reference's; the worst bones and vertices. A class gets index.html: a table that
-// sorts, with a link to each student's page, and two pictures (the totals' histogram, the share of
-// the class that failed each check). Self-contained: the pictures are files beside the pages, the
-// styles and the small script inline, nothing from the network.
+// sorts, a student a row (linked to their page) with the first diagnosis under it, a stage a column
+// (its hidden check's points in the same cell), and two pictures (the totals' histogram, the share
+// of the class that failed each check). Self-contained: the pictures are files beside the pages,
+// the styles and the small script inline, nothing from the network.
 
 #include "core/report.hpp"
 #include "report/class_tables.hpp"
@@ -24,8 +25,9 @@ std::string student_page(const grade_report& report, const std::string& class_in
 // the values go. Empty when the curve has no points.
 std::string easing_plot_svg(const sampled_curve& curve);
 
-// The class's index.html; `ids` the checks that get a column. Each row links to
-// <key>/report.html. Its pictures are histogram.svg and failures.svg beside it.
+// The class's index.html; `ids` the checks shown, "<id>.hidden" in the column of "<id>" (however
+// many: it fits a window 1280 pixels wide with 20). Each row links to <key>/report.html. Its
+// pictures are histogram.svg and failures.svg beside it.
 std::string class_index_page(const std::vector<class_row>& rows, const std::vector<std::string>& ids);
 
 // How many students got each tenth of the points.

@@ -187,6 +187,7 @@ void expect_class_page_fits_and_sorts(const nlohmann::json& page, const std::vec
     }
     const std::vector<std::string> sorted = names(page["student_up"]);
     ASSERT_EQ(sorted.size(), students);
+    EXPECT_EQ(names(page["first"]), sorted) << "the page does not open sorted by name";
     std::vector<std::string> in_cyrillic, in_latin;
     for (const std::string& name : sorted) (cyrillic(name) ? in_cyrillic : in_latin).push_back(name);
     EXPECT_EQ(in_cyrillic, cyrillic_names);

@@ -553,6 +553,7 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
     p += "</table>\n";
     // Sorting: each student's rows (a <tbody>) move together; numbers by their data-sort value, names
     // and words by the page language's collation (Ё beside Е, "10" after "9"); a second click reverses.
+    // Without scripts, the rows stay in the order given.
     p += "<script>\n(function () {\n"
          "  var table = document.getElementById('class');\n"
          "  var lang = document.documentElement.lang;\n"
@@ -576,6 +577,7 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
          "      bodies.forEach(function (body) { table.appendChild(body); });\n"
          "    });\n"
          "  });\n"
+         "  headings[0].click(); // by name at first: the folders came in the order of their bytes\n"
          "})();\n</script>\n";
     return p + "</body>\n</html>\n";
 }

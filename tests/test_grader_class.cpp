@@ -56,7 +56,9 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
               std::string::npos)
         << csv;
     EXPECT_NE(csv.find("\"dave\",\"dave\",\"\",,0,100,,,,,,,error,\"Submission: "), std::string::npos) << csv;
-    EXPECT_NE(csv.find("stages.cpp: not found"), std::string::npos) << csv;
+    // Named as the student knows the file, not by this machine's folders.
+    EXPECT_NE(csv.find("\"Submission: dave/stages.cpp: not found"), std::string::npos) << csv;
+    EXPECT_EQ(csv.find(class_dir.string()), std::string::npos) << csv;
     EXPECT_NE(read_file(dir / "out/class.md").find("| alice | 100/100 |"), std::string::npos);
     const auto alice = nlohmann::json::parse(read_file(dir / "out/alice/report.json"));
     EXPECT_EQ(alice["passed"], true);

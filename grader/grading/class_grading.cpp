@@ -25,8 +25,18 @@ namespace grader {
 namespace fs = std::filesystem;
 namespace {
 
+// `message` with the machine's path of the submission's folder written as the student's `name`: the
+// reports are read by the student, who knows their files, not this machine's folders.
+std::string shown_as(std::string message, const fs::path& folder, const std::string& name) {
+    const std::string path = folder.string();
+    for (std::size_t at = 0; !path.empty() && (at = message.find(path, at)) != std::string::npos;
+         at += name.size())
+        message.replace(at, path.size(), name);
+    return message;
+}
+
 // A submission that cannot be graded at all (missing files) still gets a row, and zero.
-grade_report grade_or_zero(grade_request request, const gathered& work) {
+grade_report grade_or_zero(grade_request request, const gathered& work, const std::string& name) {
     try {
         if (!work.problem.empty()) throw grader_error(work.problem);
         request.work = find_submission(work.folder);
@@ -39,7 +49,7 @@ grade_report grade_or_zero(grade_request request, const gathered& work) {
         missing.id = "submission";
         missing.title = tr("Submission");
         missing.outcome = verdict::error;
-        missing.diagnosis = e.what();
+        missing.diagnosis = shown_as(e.what(), work.folder, name);
         for (const auto& [id, points] : request.config.points) missing.max_points += points;
         if (request.config.hidden.enabled && !request.golden)
             for (const auto& [id, points] : request.config.hidden.points) missing.max_points += points;
@@ -127,7 +137,7 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
                 const bool reused = !force && !key.empty() && read_whole_file(key_file) == key &&
                                     reuse_report(own.out_dir / "report.json", reports[k]);
                 if (!reused) {
-                    reports[k] = grade_or_zero(own, work);
+                    reports[k] = grade_or_zero(own, work, name);
                     write_reports(reports[k], own.out_dir);
                     if (html) write_student_html(reports[k], own.out_dir, "../index.html");
                     if (!key.empty()) write_file(key_file, key);

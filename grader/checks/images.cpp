@@ -50,6 +50,11 @@ std::vector<drawn_frame> read_frames(const std::string& payload, std::size_t cou
 struct student_choices {
     bool other_rate = false; // a constant pose rate, not the reference's 1 pose per time unit
     bool own_easing = false; // a valid easing, not the reference's
+    // A constant pose rate other than 1, with a mistake in choose_poses that stage 4 names (a pose
+    // count written into the code, ...): the student's frames are drawn at the poses and t that
+    // its choose_poses gives at time / rate, the reference's moment at the student's rate, so that
+    // the mistake costs the frames it would cost at the reference's rate, and the rate none.
+    double mistaken_rate = 0;
     std::vector<std::string> notes;
 };
 
@@ -64,6 +69,15 @@ student_choices choices(const grading_context& context) {
             c.other_rate = true;
             c.notes.push_back(
                 tr("another valid pose rate (stage 4): the frames are drawn at the reference's poses and t"));
+        }
+        const std::vector<rate_candidate> mistaken =
+            candidate_rates(rate.times, rate.blends, pose_count, tol);
+        if (!r.constant && !mistaken.empty() && mistaken.front().rate != 1) {
+            c.mistaken_rate = mistaken.front().rate;
+            c.notes.push_back(
+                tr("another valid pose rate ({0}) with a mistake in choose_poses (stage 4): the "
+                   "frames are drawn at the poses and t it chooses at time / rate",
+                   {describe_rate(c.mistaken_rate)}));
         }
     }
     const easing_answers easing = ask_easing(context);
@@ -84,12 +98,32 @@ student_choices choices(const grading_context& context) {
     return c;
 }
 
+// What the student's choose_poses gives at each time / mistaken_rate; none without one.
+std::vector<pose_blend> mistaken_moments(const grading_context& context, const student_choices& chosen,
+                                         const std::vector<float>& times) {
+    if (chosen.mistaken_rate == 0) return {};
+    std::vector<float> scaled;
+    for (float t : times) scaled.push_back(static_cast<float>(t / chosen.mistaken_rate));
+    const rate_answers a = ask_choose(context, static_cast<int>(context.human.poses.size()), scaled);
+    if (!a.reply.ok || !a.malformed.empty()) return {};
+    return a.blends;
+}
+
 // At a set time as the student's program draws it; or, where the student chose another valid rate
 // or easing, at the reference's poses and t (eased by the student's own easing unless that is the
-// valid other one).
+// valid other one). With a mistaken rate, at the student's `moment` where it is not the reference's.
 void put_frame(fw::byte_writer& request, float time, const student_choices& chosen,
-               const drawn_frame& reference) {
-    if (!chosen.other_rate && !chosen.own_easing) {
+               const drawn_frame& reference, const pose_blend* moment, int pose_count, float tol) {
+    if (moment) {
+        const pose_blend want = expected_blend(1, time, pose_count, *moment, tol);
+        if (moment->current != want.current || moment->next != want.next ||
+            std::abs(moment->t - want.t) > parameter_tolerance(chosen.mistaken_rate, time, tol)) {
+            request.u32(static_cast<std::uint32_t>(frame_kind::at_blend));
+            request.i32(moment->current), request.i32(moment->next), request.f32(moment->t);
+            return;
+        }
+    }
+    if (!chosen.other_rate && !chosen.own_easing && !moment) {
         request.u32(static_cast<std::uint32_t>(frame_kind::at_time)), request.f32(time);
         return;
     }
@@ -120,7 +154,10 @@ std::vector<strip_picture> draw_strip(const grading_context& context, const stud
     fw::byte_writer student_request;
     student_request.i32(strip_size), student_request.i32(strip_size);
     student_request.u32(static_cast<std::uint32_t>(times.size()));
-    for (std::size_t k = 0; k < times.size(); ++k) put_frame(student_request, times[k], chosen, reference[k]);
+    const std::vector<pose_blend> moments = mistaken_moments(context, chosen, times);
+    for (std::size_t k = 0; k < times.size(); ++k)
+        put_frame(student_request, times[k], chosen, reference[k], moments.empty() ? nullptr : &moments[k],
+                  static_cast<int>(context.human.poses.size()), context.config.tolerance.parameter);
     const task_reply got = context.student.run(task::frames, student_request.data());
     std::vector<drawn_frame> student;
     try {
@@ -174,8 +211,11 @@ check_result check_images(const grading_context& context) {
     fw::byte_writer student_request;
     student_request.i32(w), student_request.i32(h);
     student_request.u32(static_cast<std::uint32_t>(times.size()));
+    const std::vector<pose_blend> moments = mistaken_moments(context, chosen, times);
     for (std::size_t k = 0; k < times.size(); ++k)
-        put_frame(student_request, times[k], chosen, reference_frames[k]);
+        put_frame(student_request, times[k], chosen, reference_frames[k],
+                  moments.empty() ? nullptr : &moments[k], static_cast<int>(context.human.poses.size()),
+                  context.config.tolerance.parameter);
     const task_reply got = context.student.run(task::frames, student_request.data());
     if (!got.ok) {
         if (got.status == reply_status::shader_error)

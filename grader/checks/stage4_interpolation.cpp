@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace grader {
 namespace {
@@ -21,59 +22,102 @@ std::string describe(const pose_blend& b, int digits = 4) {
               {std::to_string(b.current), std::to_string(b.next), number(b.t, digits)});
 }
 
-// The fixed number of poses the answers wrap around at, when it is not `pose_count`: the count
-// is written into the code instead of taken from the argument.
-bool fits_count(const rate_answers& a, double rate, int count, float tol) {
-    for (std::size_t i = 0; i < a.times.size(); ++i) {
-        const pose_blend got = a.blends[i], want = expected_blend(rate, a.times[i], count, got, tol);
-        if (got.current != want.current || got.next != want.next ||
-            std::abs(got.t - want.t) > parameter_tolerance(rate, a.times[i], tol))
-            return false;
-    }
-    return true;
-}
-
-int hard_coded_count(const rate_answers& a, double rate, float tol) {
-    if (fits_count(a, rate, a.pose_count, tol)) return 0;
-    for (int m = 1; m <= 64; ++m)
-        if (m != a.pose_count && fits_count(a, rate, m, tol)) return m;
-    return 0;
-}
-
-// Why one answer is wrong, in the student's terms; empty when it is right.
+// Where one answer is wrong for the way the student's code is taken to work; empty when it is
+// right. In the student's terms: the first wrong answer of a mistake no way below explains.
 std::string choice_diagnosis(const pose_blend& want, const pose_blend& got, float time, double rate,
                              int pose_count, float tol) {
     const float t_tol = parameter_tolerance(rate, time, tol);
-    const bool t_ok = std::abs(want.t - got.t) <= t_tol;
-    if (got.current == want.current && got.next == want.next && t_ok) return {};
-    const std::string n = std::to_string(pose_count);
-    if (got.current == want.current && t_ok && got.current == pose_count - 1 && got.next == pose_count)
-        return tr("the next pose is not wrapped around: after the last pose ({0}) comes pose 0, "
-                  "next = (current + 1) % {1}",
-                  {std::to_string(pose_count - 1), n});
+    if (got.current == want.current && got.next == want.next && std::abs(want.t - got.t) <= t_tol) return {};
     if (got.current >= pose_count || got.next >= pose_count || got.current < 0 || got.next < 0)
         return tr("no wrap-around after the last pose: at time {0} the poses must be taken modulo the pose "
                   "count ({1})",
-                  {number(time), n});
-    if (got.current == want.current && got.next == want.next && std::abs(want.t - (1.f - got.t)) <= t_tol)
-        return tr("the parameter is reversed: t should grow from 0 at the current pose to 1 at the next");
-    if (got.current == want.current && got.next != want.next && t_ok)
-        return tr("the next pose is wrong: next = (current + 1), wrapping to 0 after the last pose");
-    if (got.current == 0 && got.next == 0)
-        return tr("always pose 0: compute the current pose from the time, e.g. floor(time)");
-    const double u = rate * static_cast<double>(time); // compared in double: it may be beyond a float
-    if (u >= 1 && std::abs(got.t - u) <= t_tol)
-        return tr("t is the time itself, not its fraction: t = time - floor(time) lies in [0, 1)");
-    if (got.current == want.current && std::abs(got.t - (u - got.current)) <= t_tol)
-        return tr("t is taken from the wrapped pose number: t = time - floor(time), the fraction of the time "
-                  "itself, not time - current");
-    const int rounded = static_cast<int>(std::fmod(std::round(u), static_cast<double>(pose_count)));
-    if (got.current == rounded && got.current != want.current)
-        return tr("the time is rounded to the nearest pose: the current pose is floor(time), the one we come "
-                  "from");
+                  {number(time), std::to_string(pose_count)});
     if (got.t < -t_tol || got.t > 1.f + t_tol)
         return tr("t leaves [0, 1): it must be the fraction of the time, t = time - floor(time)");
     return tr("the pose or parameter chosen differs from floor(time) and its fraction");
+}
+
+// One way of choosing the poses at a constant rate, right or wrong: what it gives at `time`, where
+// `got` says on which side of a whole number within float noise the student's answer fell.
+struct choice_way {
+    std::string name; // in the report's language; empty for the right way
+    std::function<pose_blend(double rate, float time, const pose_blend& got)> expect;
+};
+
+// Made afresh for each count (the names hold it), in the report's language of the moment. A way
+// whose answers differ from the right way's only in what it names: the first that explains every
+// answer is the mistake, at whatever rate the student chose.
+std::vector<choice_way> choice_ways(int n, float tol, float first_wrong_time) {
+    const auto right = [n, tol](double k, float time, const pose_blend& got) {
+        return expected_blend(k, time, n, got, tol);
+    };
+    const auto with = [right](auto change) {
+        return [right, change](double k, float time, const pose_blend& got) {
+            pose_blend e = right(k, time, got);
+            change(e, k * static_cast<double>(time), got);
+            return e;
+        };
+    };
+    return {
+        {"", right},
+        {tr("the next pose is not wrapped around: after the last pose ({0}) comes pose 0, "
+            "next = (current + 1) % {1}",
+            {std::to_string(n - 1), std::to_string(n)}),
+         with([n](pose_blend& e, double, const pose_blend& got) {
+             if (e.current == n - 1 && got.next == n) e.next = n;
+         })},
+        {tr("no wrap-around after the last pose: at time {0} the poses must be taken modulo the pose "
+            "count ({1})",
+            {number(first_wrong_time), std::to_string(n)}),
+         [n, tol](double k, float time, const pose_blend& got) {
+             pose_blend e = expected_blend(k, time, 1 << 30, got, tol);
+             if (got.next == (e.current + 1) % n) e.next = got.next;
+             return e;
+         }},
+        {tr("the parameter is reversed: t should grow from 0 at the current pose to 1 at the next"),
+         [right](double k, float time, const pose_blend& got) {
+             pose_blend e = right(k, time, {got.current, got.next, 1.f - got.t});
+             e.t = 1.f - e.t;
+             return e;
+         }},
+        {tr("the next pose is wrong: next = (current + 1), wrapping to 0 after the last pose"),
+         with([](pose_blend& e, double, const pose_blend& got) { e.next = got.next; })},
+        {tr("always pose 0: compute the current pose from the time, e.g. floor(time)"),
+         [](double, float, const pose_blend& got) {
+             return pose_blend{0, 0, got.t};
+         }},
+        {tr("t is the time itself, not its fraction: t = time - floor(time) lies in [0, 1)"),
+         with([](pose_blend& e, double u, const pose_blend&) { e.t = static_cast<float>(u); })},
+        {tr("t is taken from the wrapped pose number: t = time - floor(time), the fraction of the time "
+            "itself, not time - current"),
+         with([](pose_blend& e, double u, const pose_blend&) { e.t = static_cast<float>(u - e.current); })},
+        {tr("the time is rounded to the nearest pose: the current pose is floor(time), the one we come "
+            "from"),
+         [n, tol](double k, float time, const pose_blend& got) {
+             // t either from the rounded time (then in [-0.5, 0.5)) or the fraction as it should be.
+             const double u = k * static_cast<double>(time), whole = std::round(u);
+             pose_blend e;
+             e.current = static_cast<int>(std::fmod(whole, static_cast<double>(n)));
+             e.next = (e.current + 1) % n;
+             e.t = static_cast<float>(u - whole);
+             if (std::abs(got.t - e.t) > parameter_tolerance(k, time, tol))
+                 e.t = static_cast<float>(u - std::floor(u));
+             return e;
+         }},
+    };
+}
+
+// The pose count written into the code: the answers wrap around after `m`, not the argument.
+// The next pose may wrap after either.
+pose_blend hard_coded_blend(double k, float time, int n, int m, const pose_blend& got, float tol) {
+    pose_blend e = expected_blend(k, time, m, got, tol);
+    if (got.next == (e.current + 1) % n) e.next = got.next;
+    return e;
+}
+
+bool same_blend(const pose_blend& want, const pose_blend& got, double rate, float time, float tol) {
+    return got.current == want.current && got.next == want.next &&
+           std::abs(got.t - want.t) <= parameter_tolerance(rate, time, tol);
 }
 
 struct interpolation_case {
@@ -189,18 +233,118 @@ int way_taken(const std::vector<way<T>>& ways, const std::vector<interpolation_c
     return -1;
 }
 
+// The right blend of each part at weight w.
+glm::quat blend(const glm::quat& a, const glm::quat& b, float w) {
+    return glm::slerp(a, b, w);
+}
+template <class T> T blend(const T& a, const T& b, float w) {
+    return glm::mix(a, b, w);
+}
+
+// The weight w with which `got` lies on the way from a to b (got = blend(a, b, w)), and how
+// precisely the pair tells it; nothing when a and b are too close to tell any weight.
+struct weight {
+    float w = 0, precision = 0;
+};
+constexpr float least_separation = 0.05f;
+
+std::optional<weight> weight_on(float a, float b, float got, float tol) {
+    if (std::abs(b - a) < least_separation) return std::nullopt;
+    return weight{(got - a) / (b - a), tol / std::abs(b - a)};
+}
+std::optional<weight> weight_on(const glm::vec3& a, const glm::vec3& b, const glm::vec3& got, float tol) {
+    const float d = glm::length(b - a);
+    if (d < least_separation) return std::nullopt;
+    return weight{glm::dot(got - a, b - a) / (d * d), tol / d};
+}
+std::optional<weight> weight_on(const glm::quat& a, const glm::quat& b, const glm::quat& got, float tol) {
+    // Along glm::slerp's arc, the shorter way: the angle turned from a, over the angle to b.
+    const float whole = 2 * std::acos(std::min(1.f, std::abs(glm::dot(a, b))));
+    if (whole < least_separation) return std::nullopt;
+    float w = 2 * std::acos(std::min(1.f, std::abs(glm::dot(a, got)))) / whole;
+    if (!close(glm::slerp(a, b, w), got, tol)) w = -w; // turned away from b
+    return weight{w, tol / whole};
+}
+
+// The weight each parameter t was blended with, when every case fits one weight per t (one
+// function of t) and that is not t itself: the part is blended at w(t) instead of t.
+template <class T, class Part>
+std::optional<std::vector<std::pair<float, float>>>
+weights_taken(const std::vector<interpolation_case>& cases, const std::vector<bone_pose>& got, Part part,
+              float tol) {
+    std::vector<std::pair<float, weight>> best; // the most precise weight seen at each t
+    std::vector<std::optional<weight>> seen;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        seen.push_back(weight_on(part(cases[i].a), part(cases[i].b), part(got[i]), tol));
+        if (!seen.back()) continue;
+        const auto at =
+            std::find_if(best.begin(), best.end(), [&](const auto& b) { return b.first == cases[i].t; });
+        if (at == best.end())
+            best.push_back({cases[i].t, *seen.back()});
+        else if (seen.back()->precision < at->second.precision)
+            at->second = *seen.back();
+    }
+    if (best.empty()) return std::nullopt;
+    bool other_than_t = false;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const auto at =
+            std::find_if(best.begin(), best.end(), [&](const auto& b) { return b.first == cases[i].t; });
+        if (at == best.end()) return std::nullopt; // a parameter no pair tells: nothing to say
+        const weight w = at->second;
+        if (!close(blend(part(cases[i].a), part(cases[i].b), w.w), part(got[i]), tol)) return std::nullopt;
+        other_than_t |= std::abs(w.w - cases[i].t) > w.precision;
+    }
+    if (!other_than_t) return std::nullopt;
+    std::vector<std::pair<float, float>> result;
+    for (const auto& [t, w] : best) result.push_back({t, w.w});
+    std::sort(result.begin(), result.end());
+    return result;
+}
+
+// A weight function by name, when it is a common one: "1 - t", "t^2", a known easing, or the
+// student's own ease; else its values at a few parameters.
+std::string describe_weights(const std::vector<std::pair<float, float>>& weights,
+                             const std::vector<float>& own_ease, float tol) {
+    std::vector<float> ts, ws;
+    for (const auto& [t, w] : weights) ts.push_back(t), ws.push_back(w);
+    const std::vector<std::pair<const char*, std::function<float(float)>>> forms{
+        {"1 - t", [](float t) { return 1 - t; }}, {"t / 2", [](float t) { return t / 2; }},
+        {"2t", [](float t) { return 2 * t; }},    {"sqrt(t)", [](float t) { return std::sqrt(t); }},
+        {"t^2", [](float t) { return t * t; }},   {"t^3", [](float t) { return t * t * t; }},
+    };
+    for (const auto& [name, f] : forms) {
+        bool same = true;
+        for (std::size_t i = 0; i < ts.size(); ++i) same = same && std::abs(ws[i] - f(ts[i])) <= tol;
+        if (same) return name;
+    }
+    if (!own_ease.empty()) {
+        bool same = true;
+        for (std::size_t i = 0; i < ts.size(); ++i) same = same && std::abs(ws[i] - own_ease[i]) <= tol;
+        if (same) return "ease(t)";
+    }
+    const std::string known = known_easing_of(ts, ws, tol);
+    if (!known.empty()) return known;
+    std::string text;
+    for (std::size_t i = 0; i < ts.size() && i < 4; ++i)
+        text += (text.empty() ? "" : ", ") + ("w(" + number(ts[i]) + ") = " + number(ws[i]));
+    return text;
+}
+
 // What is wrong with interpolate, part by part; empty when each part is blended the right way.
-std::string interpolation_diagnosis(const std::vector<interpolation_case>& cases,
-                                    const std::vector<bone_pose>& got, float tol) {
+// `own_ease` gives the student's ease at the cases' distinct parameters, when asked.
+std::string
+interpolation_diagnosis(const std::vector<interpolation_case>& cases, const std::vector<bone_pose>& got,
+                        float tol,
+                        const std::function<std::vector<float>(const std::vector<float>&)>& own_ease) {
     const std::vector<way<glm::quat>> rotation = rotation_ways();
     const std::vector<way<float>> scale = mix_ways<float>();
     const std::vector<way<glm::vec3>> translation = mix_ways<glm::vec3>();
-    const int r = way_taken(
-        rotation, cases, got, [](const bone_pose& p) { return p.rotation; }, tol);
-    const int s = way_taken(
-        scale, cases, got, [](const bone_pose& p) { return p.scale; }, tol);
-    const int t = way_taken(
-        translation, cases, got, [](const bone_pose& p) { return p.translation; }, tol);
+    const auto rotation_of = [](const bone_pose& p) { return p.rotation; };
+    const auto scale_of = [](const bone_pose& p) { return p.scale; };
+    const auto translation_of = [](const bone_pose& p) { return p.translation; };
+    const int r = way_taken(rotation, cases, got, rotation_of, tol);
+    const int s = way_taken(scale, cases, got, scale_of, tol);
+    const int t = way_taken(translation, cases, got, translation_of, tol);
     // The same wrong blend of all three parts is one mistake with a name of its own.
     if (r == 5 && s == 1 && t == 1)
         return tr("the parameter is reversed: t = 0 must give the first transform, t = 1 the second");
@@ -210,22 +354,122 @@ std::string interpolation_diagnosis(const std::vector<interpolation_case>& cases
     if (r == 7 && s == 3 && t == 3)
         return tr(
             "always one pose: interpolate returns its second transform; blend the two with slerp and mix");
+    // A part no way explains may be blended the right way at another weight than t.
+    using weights = std::optional<std::vector<std::pair<float, float>>>;
+    const weights rw = r < 0 ? weights_taken<glm::quat>(cases, got, rotation_of, tol) : std::nullopt;
+    const weights sw = s < 0 ? weights_taken<float>(cases, got, scale_of, tol) : std::nullopt;
+    const weights tw = t < 0 ? weights_taken<glm::vec3>(cases, got, translation_of, tol) : std::nullopt;
+    std::vector<float> parameters, eased;
+    for (const weights& w : {rw, sw, tw})
+        if (w && parameters.empty()) {
+            for (const auto& [p, _] : *w) parameters.push_back(p);
+            eased = own_ease(parameters);
+        }
+    const auto named = [&](const weights& w) {
+        std::vector<float> own;
+        for (const auto& [p, _] : *w) {
+            const auto at = std::find(parameters.begin(), parameters.end(), p);
+            if (at == parameters.end() || eased.size() != parameters.size())
+                return describe_weights(*w, {}, 10 * tol);
+            own.push_back(eased[static_cast<std::size_t>(at - parameters.begin())]);
+        }
+        return describe_weights(*w, own, 10 * tol);
+    };
+    const auto same_weights = [&](const weights& a, const weights& b) {
+        if (!a || !b || a->size() != b->size()) return false;
+        for (std::size_t i = 0; i < a->size(); ++i)
+            if ((*a)[i].first != (*b)[i].first || std::abs((*a)[i].second - (*b)[i].second) > 10 * tol)
+                return false;
+        return true;
+    };
+    // All three at one weight: interpolate changes its parameter before blending, most often by
+    // easing it, which the caller has already done (stage 5).
+    if (rw && same_weights(rw, sw) && same_weights(rw, tw)) {
+        const std::string w = named(rw);
+        if (w == "ease(t)")
+            return tr("t is eased inside interpolate as well: the caller already eases it (stage 5), so the "
+                      "poses are eased twice; interpolate must blend at t as given");
+        return tr("interpolate blends at {0} instead of t: the caller already eases t (stage 5); blend at t "
+                  "as given",
+                  {w});
+    }
     std::vector<std::string> parts;
-    if (r < 0) parts.push_back(tr("rotation differs from the reference's"));
+    const auto weighted = [&](const weights& w) {
+        return tr("blended with the weight {0} instead of t", {named(w)});
+    };
+    if (r < 0)
+        parts.push_back(rw ? tr("rotation: {0}", {weighted(rw)})
+                           : tr("rotation differs from the reference's"));
     if (r > 0) parts.push_back(tr("rotation: {0}", {rotation[r].name}));
-    if (s < 0) parts.push_back(tr("scale differs from the reference's"));
+    if (s < 0)
+        parts.push_back(sw ? tr("scale: {0}", {weighted(sw)}) : tr("scale differs from the reference's"));
     if (s > 0) parts.push_back(tr("scale: {0}", {scale[s].name}));
-    if (t < 0) parts.push_back(tr("translation differs from the reference's"));
+    if (t < 0)
+        parts.push_back(tw ? tr("translation: {0}", {weighted(tw)})
+                           : tr("translation differs from the reference's"));
     if (t > 0) parts.push_back(tr("translation: {0}", {translation[t].name}));
     std::string text;
     for (const std::string& p : parts) text += (text.empty() ? "" : "; ") + p;
-    if (r < 0 && s < 0 && t < 0) return tr("interpolate differs from the reference's");
+    if (r < 0 && s < 0 && t < 0 && !rw && !sw && !tw) return tr("interpolate differs from the reference's");
     return text.empty() ? text : "interpolate: " + text;
 }
 
 check_result& fraction_of(check_result& r, double fraction) {
     r.points = r.max_points * fraction;
     return r;
+}
+
+// The first answer that the right way at `rate` does not give, or the answers' count.
+std::size_t first_wrong(const rate_answers& a, double rate, float tol) {
+    for (std::size_t i = 0; i < a.times.size(); ++i)
+        if (!same_blend(expected_blend(rate, a.times[i], a.pose_count, a.blends[i], tol), a.blends[i], rate,
+                        a.times[i], tol))
+            return i;
+    return a.times.size();
+}
+
+// Why the answers for one pose count are wrong, named at the rate the student chose (any
+// constant rate is right: "somehow from the time"); empty when they are right. `rate` is the rate
+// they were compared at, `constant` whether the student's was found.
+std::string answers_problem(const rate_answers& a, float tol, double& rate, bool& constant) {
+    const int n = a.pose_count;
+    std::vector<rate_candidate> candidates = candidate_rates(a.times, a.blends, n, tol);
+    constant = !candidates.empty();
+    candidates.push_back({1, n}); // the slides' example, when no rate fits
+    const auto fits = [&](double k, auto expect) {
+        for (std::size_t i = 0; i < a.times.size(); ++i)
+            if (!same_blend(expect(k, a.times[i], a.blends[i]), a.blends[i], k, a.times[i], tol))
+                return false;
+        return true;
+    };
+    // A valid rate, when one is seen, is named with any mistake: the student need not change it.
+    const auto at_rate = [](const std::string& problem, double k) {
+        return k == 1 ? problem
+                      : tr("{0}; the pose rate ({1}) is a valid choice", {problem, describe_rate(k)});
+    };
+    for (const rate_candidate& c : candidates) {
+        rate = c.rate;
+        const std::size_t wrong = first_wrong(a, c.rate, tol);
+        if (wrong == a.times.size()) return {};
+        if (c.wraps_at != 0 && c.wraps_at != n) {
+            const auto hard_coded = [&](double k, float time, const pose_blend& got) {
+                return hard_coded_blend(k, time, n, c.wraps_at, got, tol);
+            };
+            if (fits(c.rate, hard_coded))
+                return at_rate(tr("the pose count is hard-coded: the poses wrap around after {0}, but there "
+                                  "are {1}; use the argument pose_count",
+                                  {std::to_string(c.wraps_at), std::to_string(n)}),
+                               c.rate);
+            continue;
+        }
+        for (const choice_way& w : choice_ways(n, tol, a.times[wrong]))
+            if (!w.name.empty() && fits(c.rate, w.expect)) return at_rate(w.name, c.rate);
+    }
+    // No way explains every answer: the first wrong one, at the rate found, else at floor(time).
+    rate = constant ? candidates.front().rate : 1.0;
+    const std::size_t i = first_wrong(a, rate, tol);
+    return choice_diagnosis(expected_blend(rate, a.times[i], n, a.blends[i], tol), a.blends[i], a.times[i],
+                            rate, n, tol);
 }
 
 // The choose_poses half: empty when every answer fits one constant rate; else the diagnosis,
@@ -237,24 +481,19 @@ std::string choice_problem(const grading_context& context, const rate_answers& m
     for (const rate_answers* a : {&main, &other}) {
         // Each count on its own: "all the poses once every 10 s" is a constant rate for any one
         // model, and another one for each count.
-        const pose_rate own = find_pose_rate(a->times, a->blends, a->pose_count, tol);
-        const double k = own.constant ? own.rate : 1.0;
-        if (const int m = hard_coded_count(*a, k, tol))
-            return tr("the pose count is hard-coded: the poses wrap around after {0}, but there are {1}; use "
-                      "the argument pose_count",
-                      {std::to_string(m), std::to_string(a->pose_count)});
-        for (std::size_t i = 0; i < a->times.size(); ++i) {
-            const pose_blend want = expected_blend(k, a->times[i], a->pose_count, a->blends[i], tol);
-            std::string problem = choice_diagnosis(want, a->blends[i], a->times[i], k, a->pose_count, tol);
-            if (problem.empty()) continue;
-            const std::string rate =
-                own.constant ? describe_rate(k) : tr("no constant pose rate fits: compared with floor(time)");
-            details = {tr("choose_poses, first wrong at time {0} ({1} poses; {2})",
-                          {number(a->times[i]), std::to_string(a->pose_count), rate}),
-                       expected_got(want, a->blends[i],
-                                    [](const pose_blend& b, int digits) { return describe(b, digits); })};
-            return problem;
-        }
+        double k = 1;
+        bool constant = false;
+        const std::string problem = answers_problem(*a, tol, k, constant);
+        if (problem.empty()) continue;
+        const std::size_t i = std::min(first_wrong(*a, k, tol), a->times.size() - 1);
+        const pose_blend want = expected_blend(k, a->times[i], a->pose_count, a->blends[i], tol);
+        const std::string rate =
+            constant ? describe_rate(k) : tr("no constant pose rate fits: compared with floor(time)");
+        details = {tr("choose_poses, first wrong at time {0} ({1} poses; {2})",
+                      {number(a->times[i]), std::to_string(a->pose_count), rate}),
+                   expected_got(want, a->blends[i],
+                                [](const pose_blend& b, int digits) { return describe(b, digits); })};
+        return problem;
     }
     const double k = find_pose_rate(main.times, main.blends, main.pose_count, tol).rate;
     const std::string argument = k == 1 ? std::string("time") : number(static_cast<float>(k), 6) + " * time";
@@ -313,7 +552,21 @@ check_result check_stage4(const grading_context& context) {
     std::string interp_problem;
     for (std::size_t i = 0; i < cases.size() && interp_problem.empty(); ++i) {
         if (matrix_difference(expected_poses[i], poses[i]) <= interp_tol) continue;
-        interp_problem = interpolation_diagnosis(cases, poses, 10 * interp_tol);
+        // The student's own ease, to tell an interpolate that eases its parameter again.
+        const auto own_ease = [&context](const std::vector<float>& parameters) {
+            std::vector<float> values;
+            const task_reply reply = context.student.run(task::ease, easing_request(parameters));
+            if (!reply.ok) return values;
+            try {
+                wire_reader in(reply.payload);
+                for (std::size_t k = 0; k < parameters.size(); ++k) values.push_back(in.f32());
+                in.expect_end();
+            } catch (const wire_error&) {
+                values.clear();
+            }
+            return values;
+        };
+        interp_problem = interpolation_diagnosis(cases, poses, 10 * interp_tol, own_ease);
         if (interp_problem.empty()) interp_problem = tr("interpolate differs from the reference's");
         details.push_back(tr("interpolate, first wrong: from {0} to {1} at t = {2}",
                              {describe(cases[i].a), describe(cases[i].b), number(cases[i].t)}));

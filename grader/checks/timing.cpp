@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 namespace grader {
 namespace {
@@ -125,16 +127,19 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
     a.slows_at_start = a.start_slope < slow_slope;
     a.slows_at_end = a.end_slope < slow_slope;
 
+    a.known = known_easing_of(parameters, values, 10 * tolerance);
+    return a;
+}
+
+std::string known_easing_of(const std::vector<float>& parameters, const std::vector<float>& values,
+                            float tolerance) {
     for (const known_easing& k : known_easings()) {
         bool same = true;
         for (std::size_t i = 0; i < values.size() && same; ++i)
-            same = std::abs(values[i] - k.f(parameters[i])) <= 10 * tolerance;
-        if (same) {
-            a.known = k.name;
-            break;
-        }
+            same = std::abs(values[i] - k.f(parameters[i])) <= tolerance;
+        if (same) return k.name;
     }
-    return a;
+    return {};
 }
 
 std::vector<float> rate_times(const grader_config& config, int pose_count) {
@@ -160,10 +165,11 @@ pose_blend blend_at(double rate, float time, int pose_count) {
 pose_blend expected_blend(double rate, float time, int pose_count, const pose_blend& got, float tolerance) {
     pose_blend want = blend_at(rate, time, pose_count);
     const float near = parameter_tolerance(rate, time, tolerance);
-    if (got.current == (want.current + 1) % pose_count && want.t >= 1.f - near && got.t <= near)
-        want.current = got.current, want.t -= 1.f;
-    else if (want.current == (got.current + 1) % pose_count && want.t <= near && got.t >= 1.f - near)
-        want.current = got.current, want.t += 1.f;
+    // The side is the one got's t took, whatever its pose (which may be wrong on either side).
+    if (want.t >= 1.f - near && got.t <= near)
+        want.current = (want.current + 1) % pose_count, want.t = std::max(0.f, want.t - 1.f);
+    else if (want.t <= near && got.t >= 1.f - near)
+        want.current = (want.current + pose_count - 1) % pose_count, want.t = std::min(1.f, want.t + 1.f);
     want.next = (want.current + 1) % pose_count;
     return want;
 }
@@ -178,13 +184,12 @@ float parameter_tolerance(double rate, float time, float tolerance) {
 
 namespace {
 
-// Distance from the answer's position in the cycle (current + t) to the expected one, around the
+// Distance from an answer's position in the cycle (current + t) to the expected one, around the
 // cycle: current 5 with t 0.9999 is as good as current 0 with t 0.0001.
-double cycle_distance(const pose_blend& got, double rate, float time, int pose_count) {
-    const double n = pose_count;
-    const double expected = std::fmod(rate * static_cast<double>(time), n);
-    const double d = std::fmod(std::abs(got.current + static_cast<double>(got.t) - expected), n);
-    return std::min(d, n - d);
+double cycle_distance(double position, double rate, float time, double cycle) {
+    const double expected = std::fmod(rate * static_cast<double>(time), cycle);
+    const double d = std::fmod(std::abs(position - expected), cycle);
+    return std::min(d, cycle - d);
 }
 
 bool plausible(const pose_blend& b, int pose_count, float tolerance) {
@@ -201,44 +206,94 @@ double snapped(double rate) {
     return rate;
 }
 
-} // namespace
-
-pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose_blend>& answers,
-                         int pose_count, float tolerance) {
+// The rate at which `positions` (one per time) grow with the time, wrapping around every `cycle`
+// (infinity: never), when one rate fits every position within float noise.
+std::optional<double> fit_rate(const std::vector<float>& times, const std::vector<double>& positions,
+                               double cycle, float tolerance) {
     std::vector<std::size_t> order(times.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
-    for (std::size_t i : order)
-        if (!plausible(answers[i], pose_count, tolerance)) return {};
-
     // The first time that has moved gives a rough rate; each later time refines it, counting the
     // whole cycles the earlier estimate says have passed.
     double rate = 0;
     for (std::size_t i : order) {
-        const double time = times[i], seen = answers[i].current + static_cast<double>(answers[i].t);
+        const double time = times[i], seen = positions[i];
         if (time <= 0) continue;
         if (rate == 0) {
             if (seen > 0) rate = seen / time;
             continue;
         }
         const double predicted = rate * time;
-        const double cycles = std::round((predicted - seen) / pose_count);
-        const double unwrapped = seen + cycles * pose_count;
+        const double cycles = std::round((predicted - seen) / cycle);
+        const double unwrapped = seen + cycles * cycle;
         if (cycles < 0 || std::abs(unwrapped - predicted) > 0.25) break;
         rate = unwrapped / time;
     }
-    if (!(rate > 0) || !std::isfinite(rate)) return {};
+    if (!(rate > 0) || !std::isfinite(rate)) return std::nullopt;
     // A simple fraction first (it is what most rates are); else the rate as measured, for a
     // student's 0.33333f or 1.6667f.
     for (const double candidate : {snapped(rate), rate}) {
         bool fits = true;
         for (std::size_t i : order)
-            fits = fits && cycle_distance(answers[i], candidate, times[i], pose_count) <=
+            fits = fits && cycle_distance(positions[i], candidate, times[i], cycle) <=
                                parameter_tolerance(candidate, times[i], tolerance);
-        if (fits) return {true, candidate};
+        if (fits) return candidate;
     }
-    return {};
+    return std::nullopt;
+}
+
+// Where each answer is in the cycle, read the right way: current + t.
+std::vector<double> positions_of(const std::vector<pose_blend>& answers) {
+    std::vector<double> positions;
+    for (const pose_blend& b : answers) positions.push_back(b.current + static_cast<double>(b.t));
+    return positions;
+}
+
+} // namespace
+
+pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose_blend>& answers,
+                         int pose_count, float tolerance) {
+    for (const pose_blend& b : answers)
+        if (!plausible(b, pose_count, tolerance)) return {};
+    const std::optional<double> rate = fit_rate(times, positions_of(answers), pose_count, tolerance);
+    if (!rate) return {};
+    return {true, *rate};
+}
+
+std::vector<rate_candidate> candidate_rates(const std::vector<float>& times,
+                                            const std::vector<pose_blend>& answers, int pose_count,
+                                            float tolerance) {
+    constexpr double never = std::numeric_limits<double>::infinity();
+    std::vector<rate_candidate> found;
+    const auto add = [&](std::optional<double> rate, int wraps_at) {
+        if (!rate) return;
+        for (const rate_candidate& c : found)
+            if (c.rate == *rate && c.wraps_at == wraps_at) return;
+        found.push_back({*rate, wraps_at});
+    };
+    if (answers.empty()) return found;
+    for (const pose_blend& b : answers)
+        if (b.current < 0 || !std::isfinite(b.t)) return found;
+    const int highest = std::max_element(answers.begin(), answers.end(), [](const auto& a, const auto& b) {
+                            return a.current < b.current;
+                        })->current;
+    // Read the right way, at the model's count (t may leave [0, 1) here: a rounded time), at a
+    // count written into the code (2 and up: a single pose is "always pose 0"), and never wrapping.
+    const std::vector<double> right = positions_of(answers);
+    if (highest < pose_count) add(fit_rate(times, right, pose_count, tolerance), pose_count);
+    for (int m = std::max(2, highest + 1); m <= 64; ++m)
+        if (m != pose_count) add(fit_rate(times, right, m, tolerance), m);
+    add(fit_rate(times, right, never, tolerance), 0);
+    // t reversed (current + 1 - t), and t the time itself.
+    std::vector<double> reversed, t_alone;
+    for (const pose_blend& b : answers) {
+        reversed.push_back(b.current + 1 - static_cast<double>(b.t));
+        t_alone.push_back(b.t);
+    }
+    if (highest < pose_count) add(fit_rate(times, reversed, pose_count, tolerance), pose_count);
+    add(fit_rate(times, t_alone, never, tolerance), 0);
+    return found;
 }
 
 std::string describe_rate(double rate) {
@@ -271,8 +326,12 @@ easing_answers ask_easing(const grading_context& context) {
 }
 
 rate_answers ask_rate(const grading_context& context, int pose_count) {
+    return ask_choose(context, pose_count, rate_times(context.config, pose_count));
+}
+
+rate_answers ask_choose(const grading_context& context, int pose_count, const std::vector<float>& times) {
     rate_answers a;
-    a.times = rate_times(context.config, pose_count);
+    a.times = times;
     a.pose_count = pose_count;
     fw::byte_writer request;
     request.i32(pose_count);

@@ -26,6 +26,11 @@ struct easing_fault {
     std::string detail;    // the first sample where it fails, with the numbers
 };
 
+// The name of the known easing (one of those analyse_easing names) that `values` are of
+// `parameters`, each within `tolerance`; empty for none.
+std::string known_easing_of(const std::vector<float>& parameters, const std::vector<float>& values,
+                            float tolerance);
+
 struct easing_analysis {
     bool identity = false;            // ease(t) = t everywhere: no easing yet
     std::vector<easing_fault> faults; // ends, finite, range, monotone, no jumps: any of them fails it
@@ -69,6 +74,19 @@ struct pose_rate {
 pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose_blend>& answers,
                          int pose_count, float tolerance);
 
+// The rates, each with the count its current pose wraps around at, that the answers fit when
+// read the right way (current + t) or one of the wrong ways stage 4 names (t reversed, t the time
+// itself): first a valid rate (the model's count), then a count written into the code, no wrap
+// at all, the wrong readings. Stage 4 names a mistake at the student's own rate; the images check
+// draws such a student at that rate. Empty when none fits.
+struct rate_candidate {
+    double rate = 1;
+    int wraps_at = 0; // the count the current pose wraps around at; 0: it never wraps
+};
+std::vector<rate_candidate> candidate_rates(const std::vector<float>& times,
+                                            const std::vector<pose_blend>& answers, int pose_count,
+                                            float tolerance);
+
 // "1 pose per time unit", "2.5 poses per time unit", in the report's language
 std::string describe_rate(double rate);
 
@@ -92,5 +110,7 @@ struct rate_answers {
     std::string malformed;
 };
 rate_answers ask_rate(const grading_context& context, int pose_count);
+// choose_poses at the given times.
+rate_answers ask_choose(const grading_context& context, int pose_count, const std::vector<float>& times);
 
 } // namespace grader

@@ -48,6 +48,8 @@ constexpr translation entries[] = {
      "choose_poses, первая ошибка в момент {0} (поз: {1}; {2})"},
     {"pose rate: {0} (current = floor({1}) mod the pose count)",
      "скорость смены поз: {0} (current = floor({1}) по модулю числа поз)"},
+    // Issue 19: a mistake named at the student's own rate, which is kept.
+    {"{0}; the pose rate ({1}) is a valid choice", "{0}; скорость смены поз ({1}) допустима"},
 
     // ---- Stage 4: interpolate ----
     {"lerped without normalising: use glm::slerp (a lerped quaternion is not a rotation)",
@@ -92,6 +94,17 @@ constexpr translation entries[] = {
      "interpolate, первая ошибка: от {0} к {1} при t = {2}"},
     {"the reference failed stage 4: {0}", "эталонное решение не справилось с заданием 4: {0}"},
     {"{0}; and {1}", "{0}; кроме того, {1}"},
+    // Issue 19: a part blended at another weight than t; {0} is a formula ("1 - t", "t^2"), an
+    // easing's name or "w(0.25) = 0.0625, ...", which stay as they are.
+    {"blended with the weight {0} instead of t", "смешивание с весом {0} вместо t"},
+    {"t is eased inside interpolate as well: the caller already eases it (stage 5), so the "
+     "poses are eased twice; interpolate must blend at t as given",
+     "t сглаживается ещё и внутри interpolate: вызывающий код уже сгладил его (задание 5), так что "
+     "сглаживание применяется дважды; interpolate должна смешивать при том t, которое получила"},
+    {"interpolate blends at {0} instead of t: the caller already eases t (stage 5); blend at t "
+     "as given",
+     "interpolate смешивает при {0} вместо t: вызывающий код уже сглаживает t (задание 5); "
+     "смешивайте при том t, которое получено"},
 
     // ---- Stage 5 (checks/stage5_easing.cpp) ----
     {"Stage 5. Easing", "Задание 5. Сглаживание (easing)"},
@@ -140,6 +153,10 @@ constexpr translation entries[] = {
     {"Images: the whole animation", "Картинки: вся анимация"},
     {"another valid pose rate (stage 4): the frames are drawn at the reference's poses and t",
      "другая допустимая скорость смены поз (задание 4): кадры нарисованы в позах и с t эталона"},
+    {"another valid pose rate ({0}) with a mistake in choose_poses (stage 4): the frames are "
+     "drawn at the poses and t it chooses at time / rate",
+     "другая допустимая скорость смены поз ({0}) и ошибка в choose_poses (задание 4): кадры "
+     "нарисованы в тех позах и с тем t, которые она выбирает в момент time / скорость"},
     {"another valid easing (stage 5): the frames are drawn with the reference's eased t",
      "другое допустимое сглаживание (задание 5): кадры нарисованы со сглаженным t эталона"},
     {"the reference failed stage 5: {0}", "эталонное решение не справилось с заданием 5: {0}"},

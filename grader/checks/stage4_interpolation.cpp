@@ -266,47 +266,69 @@ std::optional<weight> weight_on(const glm::quat& a, const glm::quat& b, const gl
     return weight{w, tol / whole};
 }
 
-// The weight each parameter t was blended with, when every case fits one weight per t (one
-// function of t) and that is not t itself: the part is blended at w(t) instead of t.
+// The weight a part was blended with at each parameter t. `confirmed` when it is plainly one
+// function of t: for a rotation or a translation, lying on the way from a to b says so; a scale
+// always lies on it, so there two pairs at one t must agree.
+struct weight_function {
+    std::vector<std::pair<float, float>> at; // (t, w), by t
+    bool confirmed = false;
+};
+
+// The weight each parameter t was blended with, when every case fits one weight per t and that is
+// not t itself: the part is blended right, but at w(t) instead of t.
 template <class T, class Part>
-std::optional<std::vector<std::pair<float, float>>>
-weights_taken(const std::vector<interpolation_case>& cases, const std::vector<bone_pose>& got, Part part,
-              float tol) {
-    std::vector<std::pair<float, weight>> best; // the most precise weight seen at each t
-    std::vector<std::optional<weight>> seen;
+std::optional<weight_function> weights_taken(const std::vector<interpolation_case>& cases,
+                                             const std::vector<bone_pose>& got, Part part, float tol) {
+    struct at_t {
+        float t;
+        weight w;
+        int pairs; // how many pairs tell a weight at t
+    };
+    std::vector<at_t> best; // the most precise weight seen at each t
+    const auto find_t = [&](float t) {
+        return std::find_if(best.begin(), best.end(), [t](const at_t& b) { return b.t == t; });
+    };
     for (std::size_t i = 0; i < cases.size(); ++i) {
-        seen.push_back(weight_on(part(cases[i].a), part(cases[i].b), part(got[i]), tol));
-        if (!seen.back()) continue;
-        const auto at =
-            std::find_if(best.begin(), best.end(), [&](const auto& b) { return b.first == cases[i].t; });
-        if (at == best.end())
-            best.push_back({cases[i].t, *seen.back()});
-        else if (seen.back()->precision < at->second.precision)
-            at->second = *seen.back();
+        const std::optional<weight> w = weight_on(part(cases[i].a), part(cases[i].b), part(got[i]), tol);
+        if (!w) continue;
+        const auto at = find_t(cases[i].t);
+        if (at == best.end()) {
+            best.push_back({cases[i].t, *w, 1});
+            continue;
+        }
+        ++at->pairs;
+        if (w->precision < at->w.precision) at->w = *w;
     }
     if (best.empty()) return std::nullopt;
     bool other_than_t = false;
+    weight_function result;
+    result.confirmed = !std::is_same_v<T, float>;
     for (std::size_t i = 0; i < cases.size(); ++i) {
-        const auto at =
-            std::find_if(best.begin(), best.end(), [&](const auto& b) { return b.first == cases[i].t; });
-        if (at == best.end()) return std::nullopt; // a parameter no pair tells: nothing to say
-        const weight w = at->second;
-        if (!close(blend(part(cases[i].a), part(cases[i].b), w.w), part(got[i]), tol)) return std::nullopt;
-        other_than_t |= std::abs(w.w - cases[i].t) > w.precision;
+        const auto at = find_t(cases[i].t);
+        if (at == best.end()) {
+            // No pair tells this t: the part must stay near a, as any weight keeps it there.
+            if (!close(part(cases[i].a), part(got[i]), tol + 2 * least_separation)) return std::nullopt;
+            continue;
+        }
+        if (!close(blend(part(cases[i].a), part(cases[i].b), at->w.w), part(got[i]), tol))
+            return std::nullopt;
+        other_than_t |= std::abs(at->w.w - cases[i].t) > at->w.precision;
     }
     if (!other_than_t) return std::nullopt;
-    std::vector<std::pair<float, float>> result;
-    for (const auto& [t, w] : best) result.push_back({t, w.w});
-    std::sort(result.begin(), result.end());
+    for (const at_t& b : best) {
+        result.at.push_back({b.t, b.w.w});
+        result.confirmed |= b.pairs >= 2;
+    }
+    std::sort(result.at.begin(), result.at.end());
     return result;
 }
 
 // A weight function by name, when it is a common one: "1 - t", "t^2", a known easing, or the
 // student's own ease; else its values at a few parameters.
-std::string describe_weights(const std::vector<std::pair<float, float>>& weights,
-                             const std::vector<float>& own_ease, float tol) {
+// Empty when it is none of these and not confirmed.
+std::string describe_weights(const weight_function& weights, const std::vector<float>& own_ease, float tol) {
     std::vector<float> ts, ws;
-    for (const auto& [t, w] : weights) ts.push_back(t), ws.push_back(w);
+    for (const auto& [t, w] : weights.at) ts.push_back(t), ws.push_back(w);
     const std::vector<std::pair<const char*, std::function<float(float)>>> forms{
         {"1 - t", [](float t) { return 1 - t; }}, {"t / 2", [](float t) { return t / 2; }},
         {"2t", [](float t) { return 2 * t; }},    {"sqrt(t)", [](float t) { return std::sqrt(t); }},
@@ -324,6 +346,7 @@ std::string describe_weights(const std::vector<std::pair<float, float>>& weights
     }
     const std::string known = known_easing_of(ts, ws, tol);
     if (!known.empty()) return known;
+    if (!weights.confirmed) return {};
     std::string text;
     for (std::size_t i = 0; i < ts.size() && i < 4; ++i)
         text += (text.empty() ? "" : ", ") + ("w(" + number(ts[i]) + ") = " + number(ws[i]));
@@ -355,62 +378,66 @@ interpolation_diagnosis(const std::vector<interpolation_case>& cases, const std:
         return tr(
             "always one pose: interpolate returns its second transform; blend the two with slerp and mix");
     // A part no way explains may be blended the right way at another weight than t.
-    using weights = std::optional<std::vector<std::pair<float, float>>>;
+    using weights = std::optional<weight_function>;
     const weights rw = r < 0 ? weights_taken<glm::quat>(cases, got, rotation_of, tol) : std::nullopt;
     const weights sw = s < 0 ? weights_taken<float>(cases, got, scale_of, tol) : std::nullopt;
     const weights tw = t < 0 ? weights_taken<glm::vec3>(cases, got, translation_of, tol) : std::nullopt;
-    std::vector<float> parameters, eased;
+    // The student's own ease at the parameters, asked once, to tell t eased twice.
+    std::vector<float> parameters;
     for (const weights& w : {rw, sw, tw})
-        if (w && parameters.empty()) {
-            for (const auto& [p, _] : *w) parameters.push_back(p);
-            eased = own_ease(parameters);
-        }
-    const auto named = [&](const weights& w) {
+        if (w)
+            for (const auto& [p, _] : w->at)
+                if (std::find(parameters.begin(), parameters.end(), p) == parameters.end())
+                    parameters.push_back(p);
+    const std::vector<float> eased = parameters.empty() ? std::vector<float>{} : own_ease(parameters);
+    const auto named = [&](const weight_function& w) {
         std::vector<float> own;
-        for (const auto& [p, _] : *w) {
-            const auto at = std::find(parameters.begin(), parameters.end(), p);
-            if (at == parameters.end() || eased.size() != parameters.size())
-                return describe_weights(*w, {}, 10 * tol);
-            own.push_back(eased[static_cast<std::size_t>(at - parameters.begin())]);
-        }
-        return describe_weights(*w, own, 10 * tol);
+        for (const auto& [p, _] : w.at)
+            if (eased.size() == parameters.size())
+                own.push_back(eased[static_cast<std::size_t>(
+                    std::find(parameters.begin(), parameters.end(), p) - parameters.begin())]);
+        return describe_weights(w, own, 10 * tol);
     };
-    const auto same_weights = [&](const weights& a, const weights& b) {
-        if (!a || !b || a->size() != b->size()) return false;
-        for (std::size_t i = 0; i < a->size(); ++i)
-            if ((*a)[i].first != (*b)[i].first || std::abs((*a)[i].second - (*b)[i].second) > 10 * tol)
-                return false;
+    // One weight function for the three parts, where each tells it.
+    const auto same_weights = [&](const weight_function& a, const weight_function& b) {
+        for (const auto& [t, w] : a.at)
+            for (const auto& [u, v] : b.at)
+                if (t == u && std::abs(w - v) > 10 * tol) return false;
         return true;
     };
     // All three at one weight: interpolate changes its parameter before blending, most often by
     // easing it, which the caller has already done (stage 5).
-    if (rw && same_weights(rw, sw) && same_weights(rw, tw)) {
-        const std::string w = named(rw);
+    if (rw && sw && tw && same_weights(*rw, *sw) && same_weights(*rw, *tw)) {
+        const std::string w = named(*rw);
         if (w == "ease(t)")
             return tr("t is eased inside interpolate as well: the caller already eases it (stage 5), so the "
                       "poses are eased twice; interpolate must blend at t as given");
-        return tr("interpolate blends at {0} instead of t: the caller already eases t (stage 5); blend at t "
-                  "as given",
-                  {w});
+        if (!w.empty())
+            return tr("interpolate blends at {0} instead of t: the caller already eases t (stage 5); blend "
+                      "at t as given",
+                      {w});
     }
-    std::vector<std::string> parts;
-    const auto weighted = [&](const weights& w) {
-        return tr("blended with the weight {0} instead of t", {named(w)});
+    // A part's mistake: a way's name, else the weight it was blended with; empty for none known.
+    const auto mistake = [&](int way, const std::string& way_name, const weights& w) {
+        if (way > 0) return way_name;
+        const std::string name = w ? named(*w) : std::string();
+        return name.empty() ? name : tr("blended with the weight {0} instead of t", {name});
     };
-    if (r < 0)
-        parts.push_back(rw ? tr("rotation: {0}", {weighted(rw)})
-                           : tr("rotation differs from the reference's"));
-    if (r > 0) parts.push_back(tr("rotation: {0}", {rotation[r].name}));
-    if (s < 0)
-        parts.push_back(sw ? tr("scale: {0}", {weighted(sw)}) : tr("scale differs from the reference's"));
-    if (s > 0) parts.push_back(tr("scale: {0}", {scale[s].name}));
-    if (t < 0)
-        parts.push_back(tw ? tr("translation: {0}", {weighted(tw)})
-                           : tr("translation differs from the reference's"));
-    if (t > 0) parts.push_back(tr("translation: {0}", {translation[t].name}));
+    const std::string rm = mistake(r, r > 0 ? rotation[r].name : "", rw);
+    const std::string sm = mistake(s, s > 0 ? scale[s].name : "", sw);
+    const std::string tm = mistake(t, t > 0 ? translation[t].name : "", tw);
+    if (r < 0 && s < 0 && t < 0 && rm.empty() && sm.empty() && tm.empty())
+        return tr("interpolate differs from the reference's");
+    std::vector<std::string> parts;
+    if (r != 0)
+        parts.push_back(rm.empty() ? tr("rotation differs from the reference's") : tr("rotation: {0}", {rm}));
+    if (s != 0)
+        parts.push_back(sm.empty() ? tr("scale differs from the reference's") : tr("scale: {0}", {sm}));
+    if (t != 0)
+        parts.push_back(tm.empty() ? tr("translation differs from the reference's")
+                                   : tr("translation: {0}", {tm}));
     std::string text;
     for (const std::string& p : parts) text += (text.empty() ? "" : "; ") + p;
-    if (r < 0 && s < 0 && t < 0 && !rw && !sw && !tw) return tr("interpolate differs from the reference's");
     return text.empty() ? text : "interpolate: " + text;
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -125,6 +126,50 @@ TEST(PoseRate, AMappingThatIsNotAConstantRateIsNot) {
     EXPECT_FALSE(grader::find_pose_rate(times, reversed, 6, tolerance).constant);
     std::vector<pose_blend> unwrapped = answers_at(1, 1000000, times);
     EXPECT_FALSE(grader::find_pose_rate(times, unwrapped, 6, tolerance).constant);
+}
+
+// Issue 19: students of the 2021 course wrote `% 6` (its model had six poses) at rates of their own.
+TEST(PoseRate, ACountWrittenIntoTheCodeIsFoundTogetherWithAnyRate) {
+    const std::vector<float> times = grader::rate_times(grader::grader_config{}, 9);
+    for (double rate : {1.0, 2.0, 0.5, 2.5, 10.0}) {
+        const std::vector<pose_blend> answers = answers_at(rate, 6, times);
+        EXPECT_FALSE(grader::find_pose_rate(times, answers, 9, tolerance).constant) << rate;
+        const std::vector<grader::rate_candidate> found =
+            grader::candidate_rates(times, answers, 9, tolerance);
+        ASSERT_FALSE(found.empty()) << rate;
+        EXPECT_EQ(found.front().rate, rate);
+        EXPECT_EQ(found.front().wraps_at, 6) << rate;
+    }
+    // The right count is a valid rate, first.
+    const std::vector<grader::rate_candidate> right =
+        grader::candidate_rates(times, answers_at(10, 9, times), 9, tolerance);
+    ASSERT_FALSE(right.empty());
+    EXPECT_EQ(right.front().rate, 10);
+    EXPECT_EQ(right.front().wraps_at, 9);
+}
+
+TEST(PoseRate, AMistakenReadingIsFoundAtItsRate) {
+    const std::vector<float> times = grader::rate_times(grader::grader_config{}, 6);
+    const auto has = [](const std::vector<grader::rate_candidate>& found, double rate, int wraps_at) {
+        return std::any_of(found.begin(), found.end(),
+                           [&](const auto& c) { return c.rate == rate && c.wraps_at == wraps_at; });
+    };
+    std::vector<pose_blend> reversed = answers_at(2, 6, times);
+    for (pose_blend& b : reversed) b.t = 1 - b.t;
+    EXPECT_TRUE(has(grader::candidate_rates(times, reversed, 6, tolerance), 2, 6));
+    // The current pose never wrapped, at 10 poses per time unit.
+    EXPECT_TRUE(has(grader::candidate_rates(times, answers_at(10, 1000000, times), 6, tolerance), 10, 0));
+    // t the (scaled) time itself.
+    std::vector<pose_blend> time_itself = answers_at(2.5, 6, times);
+    for (std::size_t i = 0; i < times.size(); ++i) time_itself[i].t = times[i] * 2.5f;
+    EXPECT_TRUE(has(grader::candidate_rates(times, time_itself, 6, tolerance), 2.5, 0));
+    // No reading makes a squared time a constant rate.
+    std::vector<pose_blend> squared = answers_at(1, 6, times);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const float u = times[i] * times[i];
+        squared[i] = {static_cast<int>(std::fmod(std::floor(u), 6.f)), 0, u - std::floor(u)};
+    }
+    EXPECT_TRUE(grader::candidate_rates(times, squared, 6, tolerance).empty());
 }
 
 TEST(PoseRate, AWholeNumberWithinFloatNoiseMayFallOnEitherSide) {

@@ -225,8 +225,8 @@ std::optional<double> fit_rate(const std::vector<float>& times, const std::vecto
             continue;
         }
         const double predicted = rate * time;
-        const double cycles = std::round((predicted - seen) / cycle);
-        const double unwrapped = seen + cycles * cycle;
+        const double cycles = std::isinf(cycle) ? 0 : std::round((predicted - seen) / cycle);
+        const double unwrapped = std::isinf(cycle) ? seen : seen + cycles * cycle; // not 0 * infinity
         if (cycles < 0 || std::abs(unwrapped - predicted) > 0.25) break;
         rate = unwrapped / time;
     }

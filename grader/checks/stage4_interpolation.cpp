@@ -104,6 +104,12 @@ std::vector<choice_way> choice_ways(int n, float tol, float first_wrong_time) {
                  e.t = static_cast<float>(u - std::floor(u));
              return e;
          }},
+        // Last: the poses are right, t is none of the above.
+        {tr("t does not go with the current pose: t must be the fraction of the same scaled time that "
+            "gives the pose, t = x - floor(x) where current = floor(x) mod the pose count"),
+         with([](pose_blend& e, double, const pose_blend& got) {
+             if (got.t >= 0.f && got.t <= 1.f) e.t = got.t;
+         })},
     };
 }
 

@@ -250,6 +250,42 @@ std::vector<double> positions_of(const std::vector<pose_blend>& answers) {
     return positions;
 }
 
+// The rate at which the current poses alone change (floor(rate * time) mod pose_count), whatever
+// t says: each answer bounds the rate to an interval, once the cycles passed are plain; the
+// simplest fraction within the last interval, if it gives every current pose.
+std::optional<double> current_rate(const std::vector<float>& times, const std::vector<pose_blend>& answers,
+                                   int pose_count) {
+    std::vector<std::size_t> order(times.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+    double low = 0, high = std::numeric_limits<double>::infinity();
+    for (std::size_t i : order) {
+        const double time = times[i], c = answers[i].current;
+        if (time <= 0 || c < 0 || c >= pose_count) continue;
+        // rate * time lies in [c + j * pose_count, c + j * pose_count + 1) for one whole j.
+        const double j_low = std::ceil((low * time - c - 1) / pose_count);
+        const double j_high = std::isinf(high) ? j_low : std::floor((high * time - c) / pose_count);
+        if (j_low != j_high && !std::isinf(high)) continue; // which cycle is not plain yet
+        const double j = std::max(0.0, j_low);
+        low = std::max(low, (c + j * pose_count) / time);
+        high = std::min(high, (c + j * pose_count + 1) / time);
+        if (!(low < high)) return std::nullopt;
+    }
+    if (std::isinf(high) || !(high > 0)) return std::nullopt;
+    double rate = (low + high) / 2;
+    for (int q = 1; q <= 12; ++q) { // the simplest fraction within the interval
+        const double p = std::ceil(low * q);
+        if (p >= 1 && p / q < high) {
+            rate = p / q;
+            break;
+        }
+    }
+    for (std::size_t i = 0; i < times.size(); ++i)
+        if (blend_at(rate, times[i], pose_count).current != answers[i].current) return std::nullopt;
+    return rate;
+}
+
 } // namespace
 
 pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose_blend>& answers,
@@ -293,6 +329,8 @@ std::vector<rate_candidate> candidate_rates(const std::vector<float>& times,
     }
     if (highest < pose_count) add(fit_rate(times, reversed, pose_count, tolerance), pose_count);
     add(fit_rate(times, t_alone, never, tolerance), 0);
+    // The current pose alone, for a t that does not go with it.
+    add(current_rate(times, answers, pose_count), pose_count);
     return found;
 }
 

@@ -76,9 +76,9 @@ pose_rate find_pose_rate(const std::vector<float>& times, const std::vector<pose
 
 // The rates, each with the count its current pose wraps around at, that the answers fit when
 // read the right way (current + t) or one of the wrong ways stage 4 names (t reversed, t the time
-// itself): first a valid rate (the model's count), then a count written into the code, no wrap
-// at all, the wrong readings. Stage 4 names a mistake at the student's own rate; the images check
-// draws such a student at that rate. Empty when none fits.
+// itself, the current pose alone): first a valid rate (the model's count), then a count written into the
+// code, no wrap at all, the wrong readings. Stage 4 names a mistake at the student's own rate; the images
+// check draws such a student at that rate. Empty when none fits.
 struct rate_candidate {
     double rate = 1;
     int wraps_at = 0; // the count the current pose wraps around at; 0: it never wraps

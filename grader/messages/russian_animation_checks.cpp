@@ -49,6 +49,10 @@ constexpr translation entries[] = {
     {"pose rate: {0} (current = floor({1}) mod the pose count)",
      "скорость смены поз: {0} (current = floor({1}) по модулю числа поз)"},
     // Issue 19: a mistake named at the student's own rate, which is kept.
+    {"t does not go with the current pose: t must be the fraction of the same scaled time that "
+     "gives the pose, t = x - floor(x) where current = floor(x) mod the pose count",
+     "t не согласован с текущей позой: t должен быть дробной частью того же масштабированного "
+     "времени, по которому выбрана поза, t = x - floor(x), где current = floor(x) по модулю числа поз"},
     {"{0}; the pose rate ({1}) is a valid choice", "{0}; скорость смены поз ({1}) допустима"},
 
     // ---- Stage 4: interpolate ----

@@ -422,6 +422,26 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
 
 INSTANTIATE_TEST_SUITE_P(Submissions, WrittenApart, testing::ValuesIn(written_apart_names()), case_name);
 
+// Issue 19: a pose count written into the code costs the same at any pose rate, in stage 4 and in
+// the images (which draw the student at its own rate), on the model where it shows.
+TEST(PoseRate, ACountWrittenIntoTheCodeCostsTheSameAtAnyRate) {
+    if (second_model_left_out()) GTEST_SKIP() << "the plain build grades the second model";
+    std::map<std::string, json> points;
+    for (const char* name : {"six_poses_hard_coded_at_one_per_unit", "six_poses_hard_coded_at_ten_per_unit",
+                             "six_poses_hard_coded_at_half_a_pose_per_unit"}) {
+        const fs::path dir = fresh_dir(std::string(name) + "-costs");
+        const graded g = grade(make_submission(find("mutants", name), dir), dir, nullptr, second_model);
+        for (const char* id : {"stage4", "images"}) {
+            const json& c = check(g.report, id);
+            EXPECT_LT(c["points"].get<double>(), c["max_points"].get<double>()) << name << " " << id;
+            points[name][id] = c["points"];
+        }
+        if (!HasFailure()) fs::remove_all(dir);
+    }
+    const json& at_one = points["six_poses_hard_coded_at_one_per_unit"];
+    for (const auto& [name, p] : points) EXPECT_EQ(p, at_one) << name;
+}
+
 TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path dir = fresh_dir("skeleton");
     const fs::path folder =

@@ -51,9 +51,10 @@ std::vector<choice_way> choice_ways(int n, float tol, float first_wrong_time) {
     const auto right = [n, tol](double k, float time, const pose_blend& got) {
         return expected_blend(k, time, n, got, tol);
     };
+    // The side of a whole number is taken from got's fraction: its t may be more than one.
     const auto with = [right](auto change) {
         return [right, change](double k, float time, const pose_blend& got) {
-            pose_blend e = right(k, time, got);
+            pose_blend e = right(k, time, {got.current, got.next, got.t - std::floor(got.t)});
             change(e, k * static_cast<double>(time), got);
             return e;
         };
@@ -95,13 +96,18 @@ std::vector<choice_way> choice_ways(int n, float tol, float first_wrong_time) {
             "from"),
          [n, tol](double k, float time, const pose_blend& got) {
              // t either from the rounded time (then in [-0.5, 0.5)) or the fraction as it should be.
-             const double u = k * static_cast<double>(time), whole = std::round(u);
+             // Within float noise of a half, the student's float may have rounded either way.
+             const double u = k * static_cast<double>(time);
+             const double near = parameter_tolerance(k, time, tol);
+             const double down = std::floor(u), up = down + 1;
+             const double whole = std::abs(u - down - 0.5) > near                        ? std::round(u)
+                                  : std::fmod(up, static_cast<double>(n)) == got.current ? up
+                                                                                         : down;
              pose_blend e;
              e.current = static_cast<int>(std::fmod(whole, static_cast<double>(n)));
              e.next = (e.current + 1) % n;
              e.t = static_cast<float>(u - whole);
-             if (std::abs(got.t - e.t) > parameter_tolerance(k, time, tol))
-                 e.t = static_cast<float>(u - std::floor(u));
+             if (std::abs(got.t - e.t) > near) e.t = static_cast<float>(u - std::floor(u));
              return e;
          }},
         // Last: the poses are right, t is none of the above.
@@ -402,13 +408,13 @@ interpolation_diagnosis(const std::vector<interpolation_case>& cases, const std:
             if (eased.size() == parameters.size())
                 own.push_back(eased[static_cast<std::size_t>(
                     std::find(parameters.begin(), parameters.end(), p) - parameters.begin())]);
-        return describe_weights(w, own, 10 * tol);
+        return describe_weights(w, own, tol);
     };
     // One weight function for the three parts, where each tells it.
     const auto same_weights = [&](const weight_function& a, const weight_function& b) {
         for (const auto& [t, w] : a.at)
             for (const auto& [u, v] : b.at)
-                if (t == u && std::abs(w - v) > 10 * tol) return false;
+                if (t == u && std::abs(w - v) > tol) return false;
         return true;
     };
     // All three at one weight: interpolate changes its parameter before blending, most often by

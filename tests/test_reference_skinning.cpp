@@ -96,11 +96,15 @@ TEST_F(ReferenceGl, Stage3ShaderMatchesSkinningOnTheCpu) {
     const auto poses = some_bone_poses(bone_count, random);
     const glm::mat4 model =
         glm::rotate(glm::translate(glm::mat4(1.f), {0.5f, -1.f, 2.f}), 0.7f, glm::vec3(1, 0, 0));
+    const glm::mat4 view = glm::lookAt(glm::vec3(1.f, 2.f, 6.f), glm::vec3(0.f), glm::vec3(0, 1, 0)),
+                    projection = glm::perspective(1.f, 1.5f, 0.1f, 20.f);
 
     const fw::gpu_mesh gpu(m);
     const GLuint program = capture_program();
     glUseProgram(program);
     glUniformMatrix4fv(glGetUniformLocation(program, "model"), 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix4fv(glGetUniformLocation(program, "view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(glGetUniformLocation(program, "projection"), 1, GL_FALSE, glm::value_ptr(projection));
     upload_bone_uniforms(find_bone_uniforms(program), poses);
     const auto captured = fw::capture_vertices(gpu);
     glDeleteProgram(program);
@@ -116,6 +120,8 @@ TEST_F(ReferenceGl, Stage3ShaderMatchesSkinningOnTheCpu) {
         const glm::vec3 expected_normal = glm::normalize(glm::mat3(model) * n);
         ASSERT_LT(glm::length(captured[i].position - expected_position), 1e-4f) << "vertex " << i;
         ASSERT_LT(glm::length(captured[i].normal - expected_normal), 1e-4f) << "vertex " << i;
+        const glm::vec4 expected_clip = projection * view * glm::vec4(expected_position, 1.f);
+        ASSERT_LT(glm::length(captured[i].clip - expected_clip), 1e-4f) << "gl_Position of vertex " << i;
     }
 }
 

@@ -2,7 +2,7 @@
 
 namespace fw {
 
-static_assert(sizeof(captured_vertex) == 6 * sizeof(float), "matches the interleaved feedback buffer");
+static_assert(sizeof(captured_vertex) == 10 * sizeof(float), "matches the interleaved feedback buffer");
 
 std::vector<captured_vertex> capture_vertices(const gpu_mesh& mesh) {
     std::vector<captured_vertex> result(static_cast<std::size_t>(mesh.vertex_count()));

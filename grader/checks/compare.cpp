@@ -43,6 +43,11 @@ std::string describe(const glm::vec3& v, int digits) {
     return "(" + number(v.x, digits) + ", " + number(v.y, digits) + ", " + number(v.z, digits) + ")";
 }
 
+std::string describe(const glm::vec4& v, int digits) {
+    return "(" + number(v.x, digits) + ", " + number(v.y, digits) + ", " + number(v.z, digits) + ", " +
+           number(v.w, digits) + ")";
+}
+
 std::string describe(const glm::quat& q, int digits) {
     return "(" + number(q.w, digits) + ", " + number(q.x, digits) + ", " + number(q.y, digits) + ", " +
            number(q.z, digits) + ")";

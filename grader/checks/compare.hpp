@@ -24,6 +24,7 @@ int first_difference(const std::vector<bone_pose>& a, const std::vector<bone_pos
 // significant digits.
 std::string describe(const bone_pose& p, int digits = 4);
 std::string describe(const glm::vec3& v, int digits = 4);
+std::string describe(const glm::vec4& v, int digits = 4);
 std::string describe(const glm::quat& q, int digits = 4); // (w, x, y, z)
 std::string number(float v, int digits = 4);
 

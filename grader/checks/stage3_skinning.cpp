@@ -16,18 +16,38 @@
 namespace grader {
 namespace {
 
-// The share of the stage's points for the positions; the normals get the rest.
-constexpr double position_share = 0.6;
+// The three outputs of a vertex, judged apart: gl_Position is what is drawn; the world-space
+// `position` is what the fragment shader lights with (the rim, the highlight), so a shader that
+// computes the two apart can get either wrong alone; and `normal`.
+constexpr int drawn = 0, world = 1, normals = 2, outputs = 3;
+
+// The shares of the stage's points: what is drawn carries most of the positions' share, the
+// world position its smaller rest; the normals shade the whole picture.
+constexpr double share[outputs] = {0.45, 0.15, 0.40};
 
 struct skinned {
     glm::vec3 position, normal;
+    glm::vec4 clip; // gl_Position
 };
 using frame = std::vector<skinned>;
 
-// Not the app's matrix alone: a translation and a turn that no skinning mistake can hide behind.
-glm::mat4 test_model_matrix() {
-    return glm::rotate(glm::translate(glm::mat4(1.f), {0.3f, -0.2f, 0.5f}), glm::radians(-90.f),
-                       glm::vec3(1, 0, 0));
+// An output as a 4-vector, to compare: a world position or a normal with w = 0.
+glm::vec4 output_of(const skinned& v, int part) {
+    return part == drawn ? v.clip : glm::vec4(part == world ? v.position : v.normal, 0.f);
+}
+
+struct test_matrices {
+    glm::mat4 model, view, projection;
+};
+
+// Not the app's matrices: a translation and a turn that no skinning mistake can hide behind, and
+// a camera with a view and a perspective that is not the identity, so that a matrix left out of
+// gl_Position, or put in the wrong order, shows.
+test_matrices test_camera() {
+    return {glm::rotate(glm::translate(glm::mat4(1.f), {0.3f, -0.2f, 0.5f}), glm::radians(-90.f),
+                        glm::vec3(1, 0, 0)),
+            glm::lookAt(glm::vec3(0.8f, 1.5f, 3.2f), glm::vec3(0.3f, 0.7f, 0.5f), glm::vec3(0, 1, 0)),
+            glm::perspective(glm::radians(60.f), 1.25f, 0.1f, 20.f)};
 }
 
 std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std::size_t vertices) {
@@ -36,7 +56,7 @@ std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std
     std::vector<frame> result(sets, frame(vertices));
     for (frame& f : result)
         for (skinned& v : f) {
-            v.position = in.vec3(), v.normal = in.vec3();
+            v.position = in.vec3(), v.normal = in.vec3(), v.clip = in.vec4();
             // The fragment shader normalises what it gets: a shader that leaves that to it is right.
             if (const float length = glm::length(v.normal); length > 0.f) v.normal /= length;
         }
@@ -45,10 +65,10 @@ std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std
 }
 
 // How a shader may skin: each piece (what one bone does to a point or a normal, how the two bones
-// are weighed, where `model` comes in) done right, or in one of the ways students get it wrong.
-// Positions and normals are explained separately: a mistake in one never hides behind the other.
-// Each piece's `name` says it in the report language (a function, since the language is chosen at
-// start-up); nothing for the right way.
+// are weighed, where `model` comes in, and for gl_Position the camera) done right, or in one of the
+// ways students get it wrong. Each output is explained separately: a mistake in one never hides
+// behind another. Each piece's `name` says it in the report language (a function, since the
+// language is chosen at start-up); nothing for the right way.
 using words = std::string (*)();
 std::string nothing() {
     return {};
@@ -56,13 +76,21 @@ std::string nothing() {
 
 struct way {
     words name;
+    // What one bone does to a point or a normal; or, where it is null, what `blended` does: the
+    // shader sums the two bones' matrices (bone_scale * rotation, 3x3) with their weights first.
     glm::vec3 (*move)(const bone_pose& b, const glm::vec3& v);
+    glm::vec3 (*blended)(const glm::mat3& skin, const glm::vec3& v) = nullptr;
 };
 
 // The rotation a shader applies when it takes bone_rotation (w, x, y, z) for (x, y, z, w): its
 // "w" is z, its axis part (w, x, y).
 glm::quat misread(const glm::quat& q) {
     return glm::quat(q.z, q.w, q.x, q.y);
+}
+
+// A bone's 3x3 matrix, as a shader builds it: bone_scale * rotation.
+glm::mat3 bone_linear(const bone_pose& b) {
+    return b.scale * glm::mat3_cast(b.rotation);
 }
 
 const std::vector<way> point_ways{
@@ -91,6 +119,9 @@ const std::vector<way> point_ways{
      [](const bone_pose& b, const glm::vec3& p) {
          return b.scale * (misread(b.rotation) * p) + b.translation;
      }},
+    // Weighed, the two bones' in_position is in_position again: the weights sum to 1.
+    {[] { return tr("not skinned: in_position is used as it is, without the bones' transforms"); },
+     [](const bone_pose&, const glm::vec3& p) { return p; }},
 };
 
 const std::vector<way> normal_ways{
@@ -112,6 +143,32 @@ const std::vector<way> normal_ways{
      [](const bone_pose& b, const glm::vec3& n) { return b.scale * (glm::conjugate(b.rotation) * n); }},
     {[] { return tr("normals rotated by the quaternion read as (x, y, z, w)"); },
      [](const bone_pose& b, const glm::vec3& n) { return b.scale * (misread(b.rotation) * n); }},
+    // The inverse transpose of one bone's bone_scale * R is R / bone_scale: the same direction for
+    // that bone alone, but weighed by 1 / bone_scale where the slides weigh by bone_scale. (The
+    // inverse transpose of `model`, a turn and a translation, is right: it is mat3(model).)
+    {[] {
+         return tr("normals transformed by each bone's inverse transpose, which divides by the bone's scale: "
+                   "where two bones of different scale meet, the blend tilts; the slides transform normals "
+                   "as positions, without the translation: bone_scale * rotate(bone_rotation, normal)");
+     },
+     [](const bone_pose& b, const glm::vec3& n) { return (b.rotation * n) / b.scale; }},
+    {[] {
+         return tr("normals transformed by the inverse of each bone's matrix: it turns them the other way; "
+                   "the slides transform normals as positions, without the translation");
+     },
+     [](const bone_pose& b, const glm::vec3& n) { return (glm::conjugate(b.rotation) * n) / b.scale; }},
+    {[] {
+         return tr("normals transformed by the inverse transpose of the weighed sum of the bones' matrices: "
+                   "the slides weigh the bones' normals as positions, without the translation: "
+                   "in_bone_weight.x * bone_scale * rotate(bone_rotation, normal) + ...");
+     },
+     nullptr,
+     [](const glm::mat3& skin, const glm::vec3& n) { return glm::transpose(glm::inverse(skin)) * n; }},
+    {[] {
+         return tr("normals transformed by the inverse of the weighed sum of the bones' matrices: the slides "
+                   "weigh the bones' normals as positions, without the translation");
+     },
+     nullptr, [](const glm::mat3& skin, const glm::vec3& n) { return glm::inverse(skin) * n; }},
 };
 
 // The same mistake in a bone's maths, as point_ways and normal_ways number it: a shader that
@@ -121,14 +178,22 @@ const std::vector<std::pair<std::size_t, std::size_t>> same_way{{1, 1}, {6, 4}, 
 struct weighing {
     words name;
     glm::vec2 (*weights)(glm::vec2 w);
+    // Where the translations are weighed otherwise than the rest of each bone's result (added
+    // outside the bracket of the weight): their weights. Normals have no translation: such a
+    // weighing is never theirs.
+    glm::vec2 (*translation_weights)(glm::vec2 w) = nullptr;
 };
 
 // The weighing by 255 again: its English says "normalised", which the report has always taken for
 // naming the normals (names_its_part).
 constexpr std::size_t divided_again = 5;
 
+glm::vec2 as_given(glm::vec2 w) {
+    return w;
+}
+
 const std::vector<weighing> weighings{
-    {nothing, [](glm::vec2 w) { return w; }},
+    {nothing, as_given},
     {[] {
          return tr("one bone only: the second bone in in_bone_id.y and the weights in in_bone_weight are not "
                    "used");
@@ -148,15 +213,42 @@ const std::vector<weighing> weighings{
      [](glm::vec2 w) { return glm::vec2(w.x, w.x); }},
     {[] { return tr("the second weight is used for both bones: in_bone_weight.x goes with in_bone_id.x"); },
      [](glm::vec2 w) { return glm::vec2(w.y, w.y); }},
+    {[] {
+         return tr("the translations are added without their weights: weigh each bone's whole result, "
+                   "in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + bone_translation) + ...");
+     },
+     as_given, [](glm::vec2) { return glm::vec2(1, 1); }},
+    {[] {
+         return tr("only the first bone's translation is added, and without its weight: weigh each bone's "
+                   "whole result, in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + "
+                   "bone_translation) + ...");
+     },
+     as_given, [](glm::vec2) { return glm::vec2(1, 0); }},
+    {[] {
+         return tr("the first bone's translation is added without its weight: weigh each bone's whole "
+                   "result, translation included");
+     },
+     as_given, [](glm::vec2 w) { return glm::vec2(1, w.y); }},
+    {[] {
+         return tr("the second bone's translation is added without its weight: weigh each bone's whole "
+                   "result, translation included");
+     },
+     as_given, [](glm::vec2 w) { return glm::vec2(w.x, 1); }},
 };
 
-enum class model_place { after, missing, before };
+enum class model_place { after, missing, before, twice, with_translation, inverted };
+// The places both lists share come first, in the same order: a rule found for the positions is
+// tried for the normals by its index (rule_taken's `prefer`).
 const std::vector<std::pair<model_place, words>> point_model_places{
     {model_place::after, nothing},
     {model_place::missing,
      [] { return tr("the model matrix is missing: apply `model` after the skeletal transforms"); }},
     {model_place::before,
      [] { return tr("the model matrix is applied in the wrong place: first the bones, then `model`"); }},
+    {model_place::twice,
+     [] {
+         return tr("the model matrix is applied twice: apply `model` once, after the skeletal transforms");
+     }},
 };
 const std::vector<std::pair<model_place, words>> normal_model_places{
     {model_place::after, nothing},
@@ -164,123 +256,211 @@ const std::vector<std::pair<model_place, words>> normal_model_places{
      [] { return tr("the model matrix is missing: apply mat3(model) after the skeletal transforms"); }},
     {model_place::before,
      [] { return tr("the model matrix is applied in the wrong place: first the bones, then mat3(model)"); }},
+    {model_place::twice,
+     [] {
+         return tr(
+             "the model matrix is applied twice: apply mat3(model) once, after the skeletal transforms");
+     }},
+    {model_place::with_translation,
+     [] {
+         return tr("the model matrix's translation is applied to normals: a normal is a direction; use "
+                   "mat3(model), or model * vec4(normal, 0.0)");
+     }},
+    {model_place::inverted,
+     [] {
+         return tr("normals turned by the inverse of model's rotation (inverse(model) or transpose(model) "
+                   "alone): use mat3(model), or its inverse transpose, transpose(inverse(mat3(model)))");
+     }},
+};
+constexpr std::size_t shared_places = 4; // after, missing, before, twice
+
+// How gl_Position takes the world position to clip space.
+struct camera_way {
+    words name;
+    glm::mat4 (*matrix)(const test_matrices& m);
+};
+const std::vector<camera_way> cameras{
+    {nothing, [](const test_matrices& m) { return m.projection * m.view; }},
+    {[] { return tr("the view matrix is missing: gl_Position = projection * view * (the world position)"); },
+     [](const test_matrices& m) { return m.projection; }},
+    {[] {
+         return tr(
+             "the projection matrix is missing: gl_Position = projection * view * (the world position)");
+     },
+     [](const test_matrices& m) { return m.view; }},
+    {[] {
+         return tr("view and projection are missing: gl_Position = projection * view * (the world position)");
+     },
+     [](const test_matrices&) { return glm::mat4(1.f); }},
+    {[] {
+         return tr("view and projection are multiplied in the wrong order: gl_Position = projection * view * "
+                   "(the world position)");
+     },
+     [](const test_matrices& m) { return m.view * m.projection; }},
 };
 
 struct skinning_rule {
-    std::size_t way = 0, weighing = 0, place = 0; // indices into the lists above
-    bool right() const { return way == 0 && weighing == 0 && place == 0; }
+    std::size_t way = 0, weighing = 0, place = 0, camera = 0; // indices into the lists above
+    bool right() const { return way == 0 && weighing == 0 && place == 0 && camera == 0; }
 };
 
-// What a shader skinning by `rule` outputs for vertex `v`: its position, or its normal.
-glm::vec3 skin_vertex(const vertex& v, const std::vector<bone_pose>& bones, const glm::mat4& model_matrix,
-                      skinning_rule rule, bool normal) {
+// What a shader skinning by `rule` outputs for vertex `v`, as output_of gives it.
+glm::vec4 skin_vertex(const vertex& v, const std::vector<bone_pose>& bones, const test_matrices& m,
+                      skinning_rule rule, int part) {
+    const bool normal = part == normals;
     const way& how = (normal ? normal_ways : point_ways)[rule.way];
     const model_place place = (normal ? normal_model_places : point_model_places)[rule.place].first;
+    const glm::mat3 turn(m.model);
     const glm::vec3 input = normal ? v.normal : v.position;
     const glm::vec3 rest = place != model_place::before ? input
-                           : normal                     ? glm::mat3(model_matrix) * input
-                                                        : glm::vec3(model_matrix * glm::vec4(input, 1.f));
-    const glm::vec2 w =
-        weighings[rule.weighing].weights({v.bone_weight[0] / 255.f, v.bone_weight[1] / 255.f});
-    const glm::vec3 sum =
-        w.x * how.move(bones[v.bone_id[0]], rest) + w.y * how.move(bones[v.bone_id[1]], rest);
-    if (normal) {
-        const glm::vec3 n = place == model_place::after ? glm::mat3(model_matrix) * sum : sum;
-        return glm::normalize(n); // compared after normalising, as the shader's last line does
+                           : normal                     ? turn * input
+                                                        : glm::vec3(m.model * glm::vec4(input, 1.f));
+    const glm::vec2 given{v.bone_weight[0] / 255.f, v.bone_weight[1] / 255.f};
+    const weighing& weighed = weighings[rule.weighing];
+    const glm::vec2 w = weighed.weights(given);
+    const bone_pose &a = bones[v.bone_id[0]], &b = bones[v.bone_id[1]];
+    glm::vec3 sum = how.move ? w.x * how.move(a, rest) + w.y * how.move(b, rest)
+                             : how.blended(w.x * bone_linear(a) + w.y * bone_linear(b), rest);
+    if (!normal && weighed.translation_weights) {
+        const glm::vec2 more = weighed.translation_weights(given) - w;
+        sum += more.x * a.translation + more.y * b.translation;
     }
-    return place == model_place::after ? glm::vec3(model_matrix * glm::vec4(sum, 1.f)) : sum;
+    const auto moved = [&](const glm::vec3& x) {
+        return normal ? turn * x : glm::vec3(m.model * glm::vec4(x, 1.f));
+    };
+    switch (place) {
+    case model_place::after:
+        sum = moved(sum);
+        break;
+    case model_place::twice:
+        sum = moved(moved(sum));
+        break;
+    case model_place::with_translation:
+        sum = glm::vec3(m.model * glm::vec4(sum, 1.f));
+        break;
+    case model_place::inverted:
+        sum = glm::transpose(turn) * sum;
+        break;
+    case model_place::missing:
+    case model_place::before:
+        break;
+    }
+    // A normal is compared after normalising, as the shader's last line does.
+    if (normal) return glm::vec4(glm::normalize(sum), 0.f);
+    if (part == world) return glm::vec4(sum, 0.f);
+    return cameras[rule.camera].matrix(m) * glm::vec4(sum, 1.f);
 }
 
-// Index of the first vertex of `got` whose position (or normal) is out of tolerance, or -1.
-int first_wrong(const frame& want, const frame& got, bool normal, float tol) {
-    for (std::size_t i = 0; i < want.size(); ++i) {
-        const glm::vec3 a = normal ? want[i].normal : want[i].position,
-                        b = normal ? got[i].normal : got[i].position;
-        if (!(glm::length(a - b) <= tol)) return static_cast<int>(i);
-    }
+float tolerance_of(const float (&tol)[2], int part) {
+    return part == normals ? tol[1] : tol[0];
+}
+
+// Index of the first vertex of `got` whose output `part` is out of tolerance, or -1.
+int first_wrong(const frame& want, const frame& got, int part, float tol) {
+    for (std::size_t i = 0; i < want.size(); ++i)
+        if (!(glm::length(output_of(want[i], part) - output_of(got[i], part)) <= tol))
+            return static_cast<int>(i);
     return -1;
 }
 
-// Each vertex's largest distance from the reference's position (part 0) or normal (part 1) over
-// the frames.
+// Whether gl_Position is drawn from the shader's own world position (projection * view *
+// vec4(position, 1.0), or the same recomputed): then the two are one answer, right or wrong alike.
+bool drawn_from_world(const std::vector<frame>& got, const test_matrices& m, float tol) {
+    const glm::mat4 camera = cameras[0].matrix(m);
+    for (const frame& f : got)
+        for (const skinned& v : f)
+            if (!(glm::length(v.clip - camera * glm::vec4(v.position, 1.f)) <= tol)) return false;
+    return true;
+}
+
+// Each vertex's largest distance from the reference's output `part` over the frames.
 std::vector<worst_case> worst_vertices(const grading_context& context, const std::vector<frame>& want,
-                                       const std::vector<frame>& got, int part, const float* tol) {
+                                       const std::vector<frame>& got, int part, float tol) {
     std::vector<worst_case> all;
     const std::vector<vertex>& vertices = context.human.skin.vertices;
     for (std::size_t i = 0; i < vertices.size(); ++i) {
         double largest = 0;
         std::size_t at = 0;
         for (std::size_t k = 0; k < got.size(); ++k) {
-            const glm::vec3 a = part == 1 ? want[k][i].normal : want[k][i].position,
-                            b = part == 1 ? got[k][i].normal : got[k][i].position;
-            const double d = glm::length(a - b);
+            const double d = glm::length(output_of(want[k][i], part) - output_of(got[k][i], part));
             if (!(d <= largest)) largest = d, at = k;
             if (std::isnan(largest)) break;
         }
         const std::string index = std::to_string(i), first = std::to_string(vertices[i].bone_id[0]),
                           second = std::to_string(vertices[i].bone_id[1]),
                           which = test_pose_name(context, at);
-        all.push_back(
-            {part == 1
-                 ? tr("normal of vertex {0} (bones {1}, {2}), worst in {3}", {index, first, second, which})
-                 : tr("position of vertex {0} (bones {1}, {2}), worst in {3}", {index, first, second, which}),
-             largest});
+        all.push_back({part == normals ? tr("normal of vertex {0} (bones {1}, {2}), worst in {3}",
+                                            {index, first, second, which})
+                       : part == world ? tr("position of vertex {0} (bones {1}, {2}), worst in {3}",
+                                            {index, first, second, which})
+                                       : tr("gl_Position of vertex {0} (bones {1}, {2}), worst in {3}",
+                                            {index, first, second, which}),
+                       largest});
     }
-    return worst_cases(std::move(all), tol[part]);
+    return worst_cases(std::move(all), tol);
 }
 
-// Whether a shader skinning by `rule` gives every position (or normal) the student's gave.
-bool rule_fits(const model& m, const std::vector<std::vector<bone_pose>>& globals,
-               const std::vector<frame>& got, const glm::mat4& model_matrix, skinning_rule rule, bool normal,
+// Whether a shader skinning by `rule` gives every output `part` the student's gave.
+bool rule_fits(const model& human, const std::vector<std::vector<bone_pose>>& globals,
+               const std::vector<frame>& got, const test_matrices& m, skinning_rule rule, int part,
                float tol) {
     for (std::size_t f = 0; f < got.size(); ++f)
         for (std::size_t i = 0; i < got[f].size(); ++i) {
-            const glm::vec3 want = skin_vertex(m.skin.vertices[i], globals[f], model_matrix, rule, normal);
-            if (!(glm::length(want - (normal ? got[f][i].normal : got[f][i].position)) <= tol)) return false;
+            const glm::vec4 want = skin_vertex(human.skin.vertices[i], globals[f], m, rule, part);
+            if (!(glm::length(want - output_of(got[f][i], part)) <= tol)) return false;
         }
     return true;
 }
 
-// The wrong rule that explains every position (or normal) the student's shader gave, if one does.
+// The wrong rule that explains every output `part` the student's shader gave, if one does.
 // Normalised normals cannot tell some weighings apart ((w.x, 0) from (1, 0)): `prefer` (the rule
 // found for the positions) is tried first, so that one mistake gets one name.
-std::optional<skinning_rule> rule_taken(const model& m, const std::vector<std::vector<bone_pose>>& globals,
-                                        const std::vector<frame>& got, const glm::mat4& model_matrix,
-                                        bool normal, float tol,
-                                        std::optional<skinning_rule> prefer = std::nullopt) {
+std::optional<skinning_rule> rule_taken(const model& human,
+                                        const std::vector<std::vector<bone_pose>>& globals,
+                                        const std::vector<frame>& got, const test_matrices& m, int part,
+                                        float tol, std::optional<skinning_rule> prefer = std::nullopt) {
+    const bool normal = part == normals;
     const std::size_t ways = (normal ? normal_ways : point_ways).size(),
-                      places = (normal ? normal_model_places : point_model_places).size();
-    if (prefer && prefer->place < places)
+                      places = (normal ? normal_model_places : point_model_places).size(),
+                      camera_ways = part == drawn ? cameras.size() : 1;
+    // A weighing of the translations alone does not show in normals.
+    const auto weighs_this = [&](std::size_t k) { return !(normal && weighings[k].translation_weights); };
+    if (prefer && prefer->place < shared_places && weighs_this(prefer->weighing))
         for (std::size_t w = 0; w < ways; ++w) {
-            const skinning_rule rule{w, prefer->weighing, prefer->place};
-            if (!rule.right() && rule_fits(m, globals, got, model_matrix, rule, normal, tol)) return rule;
+            const skinning_rule rule{w, prefer->weighing, prefer->place, 0};
+            if (!rule.right() && rule_fits(human, globals, got, m, rule, part, tol)) return rule;
         }
     for (std::size_t w = 0; w < ways; ++w)
         for (std::size_t k = 0; k < weighings.size(); ++k)
-            for (std::size_t p = 0; p < places; ++p) {
-                const skinning_rule rule{w, k, p};
-                if (rule.right()) continue; // known to be wrong: the caller asks only then
-                if (rule_fits(m, globals, got, model_matrix, rule, normal, tol)) return rule;
-            }
+            for (std::size_t p = 0; p < places; ++p)
+                for (std::size_t c = 0; c < camera_ways; ++c) {
+                    const skinning_rule rule{w, k, p, c};
+                    if (rule.right() || !weighs_this(k)) continue; // right: the caller asks only when wrong
+                    if (rule_fits(human, globals, got, m, rule, part, tol)) return rule;
+                }
     return std::nullopt;
 }
 
 // The rule's wrong pieces in words, joined: "one bone only: ...".
-std::string rule_text(skinning_rule rule, bool normal) {
+std::string rule_text(skinning_rule rule, int part) {
+    const bool normal = part == normals;
     std::string text;
     for (const words piece :
          {(normal ? normal_ways : point_ways)[rule.way].name, weighings[rule.weighing].name,
-          (normal ? normal_model_places : point_model_places)[rule.place].second}) {
+          (normal ? normal_model_places : point_model_places)[rule.place].second,
+          cameras[rule.camera].name}) {
         const std::string said = piece();
         if (!said.empty()) text = text.empty() ? said : tr("{0}; and {1}", {text, said});
     }
     return text;
 }
 
-// Whether rule_text(rule, normal) already says which part it is about: every wrong way for normals
-// names them ("normals rotated ...", "translation applied to normals").
-bool names_its_part(skinning_rule rule, bool normal) {
-    return normal && (rule.way != 0 || rule.weighing == divided_again);
+// Whether rule_text(rule, part) already says which output it is about: every wrong way for normals
+// names them ("normals rotated ...", "translation applied to normals"), as do the places of
+// `model` that only normals have.
+bool names_its_part(skinning_rule rule, int part) {
+    return part == normals &&
+           (rule.way != 0 || rule.weighing == divided_again || rule.place >= shared_places);
 }
 
 // One mistake that shows in positions and normals alike gets its one name.
@@ -297,12 +477,27 @@ std::string shared_mistake(const skinning_rule& p, const skinning_rule& n) {
     if (p.way == 0 && n.way == 0 && p.weighing == n.weighing && p.weighing != 0 && p.place == 0 &&
         n.place == 0)
         return weighings[p.weighing].name();
-    if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 1 && n.place == 1)
-        return point_model_places[1].second();
+    if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == n.place &&
+        (p.place == 1 || p.place == 3))
+        return point_model_places[p.place].second();
     // Moved before the bones, `model` turns the normals the same way whether or not it comes again.
     if (p.way == 0 && n.way == 0 && p.weighing == 0 && n.weighing == 0 && p.place == 2 && n.place != 1)
         return point_model_places[2].second();
     return {};
+}
+
+// What the diagnosis says is right, after what is wrong: "the normals are right".
+std::string right_outputs(const bool (&right)[outputs], bool together) {
+    if (together)
+        return right[normals] ? tr("the normals are right")
+               : right[world] ? tr("the positions are right")
+                              : "";
+    if (right[drawn])
+        return right[normals] ? tr("gl_Position and the normals are right") : tr("gl_Position is right");
+    if (right[world])
+        return right[normals] ? tr("the position output and the normals are right")
+                              : tr("the position output is right");
+    return right[normals] ? tr("the normals are right") : "";
 }
 
 } // namespace
@@ -310,9 +505,9 @@ std::string shared_mistake(const skinning_rule& p, const skinning_rule& n) {
 check_result check_stage3(const grading_context& context,
                           const std::vector<std::vector<bone_pose>>& reference_globals) {
     check_result result = start_check(context, "stage3", tr("Stage 3. Skinning in the shader"));
-    const glm::mat4 model_matrix = test_model_matrix();
+    const test_matrices matrices = test_camera();
     fw::byte_writer request;
-    for (int i = 0; i < 16; ++i) request.f32(glm::value_ptr(model_matrix)[i]);
+    for (const glm::mat4& m : {matrices.model, matrices.view, matrices.projection}) put_mat4(request, m);
     request.u32(static_cast<std::uint32_t>(reference_globals.size()));
     for (const auto& g : reference_globals) put_bone_poses(request, g);
 
@@ -341,86 +536,105 @@ check_result check_stage3(const grading_context& context,
     }
 
     const float tol[2] = {context.config.tolerance.vertex_position, context.config.tolerance.vertex_normal};
-    // The first wrong vertex and its frame, for positions and for normals.
-    std::pair<int, std::size_t> wrong[2] = {{-1, 0}, {-1, 0}};
-    for (int part = 0; part < 2; ++part)
+    // The first wrong vertex and its frame, for each output.
+    std::pair<int, std::size_t> wrong[outputs] = {{-1, 0}, {-1, 0}, {-1, 0}};
+    bool right[outputs];
+    for (int part = 0; part < outputs; ++part) {
         for (std::size_t k = 0; k < expected.size() && wrong[part].first < 0; ++k)
-            wrong[part] = {first_wrong(expected[k], got[k], part == 1, tol[part]), k};
-    if (wrong[0].first < 0 && wrong[1].first < 0) return passed(result);
+            wrong[part] = {first_wrong(expected[k], got[k], part, tolerance_of(tol, part)), k};
+        right[part] = wrong[part].first < 0;
+    }
+    if (right[drawn] && right[world] && right[normals]) return passed(result);
 
     // The skeleton's shader passes the rest pose through `model`: the identity transforms' output.
     const std::vector<bone_pose> identity(max_bones);
     bool unskinned = true;
     for (std::size_t j = 0; j < got.size() && unskinned; ++j)
         for (std::size_t i = 0; i < vertices && unskinned; ++i)
-            for (int part = 0; part < 2 && unskinned; ++part) {
-                const glm::vec3 rest =
-                    skin_vertex(context.human.skin.vertices[i], identity, model_matrix, {}, part == 1);
-                unskinned =
-                    glm::length(rest - (part == 1 ? got[j][i].normal : got[j][i].position)) <= tol[part];
+            for (int part = 0; part < outputs && unskinned; ++part) {
+                const glm::vec4 rest =
+                    skin_vertex(context.human.skin.vertices[i], identity, matrices, {}, part);
+                unskinned = glm::length(rest - output_of(got[j][i], part)) <= tolerance_of(tol, part);
             }
     if (unskinned)
         return failed(result, verdict::not_implemented,
                       tr("not implemented yet: the vertices stay in the rest pose"), {});
 
-    // Which way of skinning explains what the shader gave, for each part that is wrong.
-    std::optional<skinning_rule> rule[2];
-    for (int part = 0; part < 2; ++part)
-        rule[part] = wrong[part].first < 0
-                         ? skinning_rule{}
-                         : rule_taken(context.human, reference_globals, got, model_matrix, part == 1,
-                                      2 * tol[part], part == 1 ? rule[0] : std::nullopt);
+    // gl_Position drawn from the world position is one answer with it: "positions". Otherwise each
+    // is explained apart.
+    const bool together = right[drawn] == right[world] && drawn_from_world(got, matrices, 2 * tol[0]);
+    std::optional<skinning_rule> rule[outputs];
+    for (int part : {drawn, world})
+        if (!right[part] && !(together && part == drawn))
+            rule[part] = rule_taken(context.human, reference_globals, got, matrices, part, 2 * tol[0]);
+    if (!right[normals])
+        rule[normals] = rule_taken(context.human, reference_globals, got, matrices, normals, 2 * tol[1],
+                                   rule[drawn] ? rule[drawn] : rule[world]);
+
     std::string diagnosis;
-    if (rule[0] && rule[1]) diagnosis = shared_mistake(*rule[0], *rule[1]);
+    if (together && rule[world] && rule[normals]) diagnosis = shared_mistake(*rule[world], *rule[normals]);
     if (diagnosis.empty()) {
         const auto said = [&](int part) {
-            return rule[part] ? rule_text(*rule[part], part == 1) : tr("they differ from the reference's");
+            if (rule[part]) return rule_text(*rule[part], part);
+            if (part == normals || together) return tr("they differ from the reference's");
+            if (part == world && right[drawn])
+                return tr(
+                    "it differs from the reference's, though gl_Position is right: compute both from the "
+                    "same skinned point");
+            return tr("it differs from the reference's");
         };
-        // A mistake in one part is named first; that the other part is right comes last.
-        const auto named = [&](int part) {
-            if (rule[part] && names_its_part(*rule[part], part == 1)) return said(part);
-            return part == 1 ? tr("normals: {0}", {said(part)}) : tr("positions: {0}", {said(part)});
-        };
-        if (wrong[0].first < 0)
-            diagnosis = tr("{0}; the positions are right", {named(1)});
-        else if (wrong[1].first < 0)
-            diagnosis = tr("{0}; the normals are right", {named(0)});
-        else
-            diagnosis = tr("positions: {0}; normals: {1}", {said(0), said(1)});
+        // A mistake in one output is named first; which outputs are right comes last.
+        std::vector<std::string> parts;
+        if (together && !right[world]) parts.push_back(tr("positions: {0}", {said(world)}));
+        if (!together && !right[drawn])
+            parts.push_back(tr("gl_Position (what is drawn): {0}", {said(drawn)}));
+        if (!together && !right[world])
+            parts.push_back(tr("the position output (world space, for the lighting): {0}", {said(world)}));
+        if (!right[normals])
+            parts.push_back(rule[normals] && names_its_part(*rule[normals], normals)
+                                ? said(normals)
+                                : tr("normals: {0}", {said(normals)}));
+        if (const std::string rest = right_outputs(right, together); !rest.empty()) parts.push_back(rest);
+        for (const std::string& part : parts)
+            diagnosis = diagnosis.empty() ? part : tr("{0}; {1}", {diagnosis, part});
     }
 
     std::vector<std::string> details;
-    for (int part = 0; part < 2; ++part) {
+    for (int part = 0; part < outputs; ++part) {
         const auto [v, k] = wrong[part];
-        if (v < 0) continue;
+        if (v < 0 || (together && part == drawn)) continue; // drawn from the position: one answer
         const vertex& input = context.human.skin.vertices[v];
-        const std::string which = test_pose_name(context, k);
-        const glm::vec3 want = part == 1 ? expected[k][v].normal : expected[k][v].position,
-                        seen = part == 1 ? got[k][v].normal : got[k][v].position;
         const std::string index = std::to_string(v), first = std::to_string(input.bone_id[0]),
                           second = std::to_string(input.bone_id[1]),
                           first_weight = std::to_string(input.bone_weight[0]),
                           second_weight = std::to_string(input.bone_weight[1]),
-                          compared = expected_got(want, seen);
-        if (part == 1) {
+                          which = test_pose_name(context, k);
+        const skinned &want = expected[k][v], &seen = got[k][v];
+        if (part == drawn) {
             details.push_back(
-                tr("first wrong normal: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
+                tr("first wrong gl_Position: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
                    {index, first, second, first_weight, second_weight, which}));
-            details.push_back(tr("normal: {0}", {compared}));
-        } else {
+            details.push_back(tr("gl_Position: {0}", {expected_got(want.clip, seen.clip)}));
+        } else if (part == world) {
             details.push_back(
                 tr("first wrong position: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
                    {index, first, second, first_weight, second_weight, which}));
-            details.push_back(tr("position: {0}", {compared}));
+            details.push_back(tr("position: {0}", {expected_got(want.position, seen.position)}));
+        } else {
+            details.push_back(
+                tr("first wrong normal: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
+                   {index, first, second, first_weight, second_weight, which}));
+            details.push_back(tr("normal: {0}", {expected_got(want.normal, seen.normal)}));
         }
     }
-    details.push_back(
-        tr("tolerance: {0} for positions, {1} for unit normals", {number(tol[0]), number(tol[1])}));
+    details.push_back(tr("tolerance: {0} for positions and gl_Position, {1} for unit normals",
+                         {number(tol[0]), number(tol[1])}));
     failed(result, verdict::fail, diagnosis, details);
-    result.worst = worst_vertices(context, expected, got, wrong[0].first >= 0 ? 0 : 1, tol);
-    // Positions carry most of the picture; normals only its shading.
-    result.points = result.max_points * ((wrong[0].first < 0 ? position_share : 0) +
-                                         (wrong[1].first < 0 ? 1 - position_share : 0));
+    const int worst = !right[drawn] ? drawn : !right[world] ? world : normals;
+    result.worst = worst_vertices(context, expected, got, worst, tolerance_of(tol, worst));
+    result.points = 0;
+    for (int part = 0; part < outputs; ++part)
+        if (right[part]) result.points += result.max_points * share[part];
     return result;
 }
 

@@ -82,12 +82,12 @@ std::string uniforms(const task_context& context, wire_reader& in) {
 }
 
 // Stage 3: the student's vertex shader on every vertex of the model, for each set of transforms
-// sent, with the grader's own uniform upload.
+// sent, with the grader's own uniform upload and matrices: its `position`, `normal` and
+// `gl_Position`.
 std::string skinning(const task_context& context, wire_reader& in) {
     const model m = load(context);
     const auto gl = make_context();
-    glm::mat4 model_matrix;
-    for (int i = 0; i < 16; ++i) glm::value_ptr(model_matrix)[i] = in.f32();
+    const glm::mat4 model_matrix = in.mat4(), view = in.mat4(), projection = in.mat4();
 
     GLuint program = 0;
     try {
@@ -105,10 +105,9 @@ std::string skinning(const task_context& context, wire_reader& in) {
     }
     const fw::gpu_mesh mesh(m.skin);
     glUseProgram(program);
-    const glm::mat4 identity(1.f);
     glUniformMatrix4fv(glGetUniformLocation(program, "model"), 1, GL_FALSE, glm::value_ptr(model_matrix));
-    glUniformMatrix4fv(glGetUniformLocation(program, "view"), 1, GL_FALSE, glm::value_ptr(identity));
-    glUniformMatrix4fv(glGetUniformLocation(program, "projection"), 1, GL_FALSE, glm::value_ptr(identity));
+    glUniformMatrix4fv(glGetUniformLocation(program, "view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(glGetUniformLocation(program, "projection"), 1, GL_FALSE, glm::value_ptr(projection));
     const bone_uniform_locations locations = grader_bone_uniforms(program);
 
     fw::byte_writer out;
@@ -119,7 +118,7 @@ std::string skinning(const task_context& context, wire_reader& in) {
         const std::vector<bone_pose> poses = in.poses(max_bones);
         fill_bone_uniforms(locations, poses);
         for (const fw::captured_vertex& v : fw::capture_vertices(mesh))
-            out.vec3(v.position), out.vec3(v.normal);
+            out.vec3(v.position), out.vec3(v.normal), put_vec4(out, v.clip);
     }
     return out.data();
 }

@@ -20,6 +20,14 @@ void put_text(fw::byte_writer& out, const std::string& text) {
     out.bytes(text);
 }
 
+void put_vec4(fw::byte_writer& out, const glm::vec4& v) {
+    for (int i = 0; i < 4; ++i) out.f32(v[i]);
+}
+
+void put_mat4(fw::byte_writer& out, const glm::mat4& m) {
+    for (int column = 0; column < 4; ++column) put_vec4(out, m[column]);
+}
+
 void wire_reader::need(std::size_t count) const {
     if (bytes_.size() - offset_ < count)
         throw wire_error("message cut short: needs " + std::to_string(count) + " more bytes at byte " +
@@ -42,6 +50,17 @@ float wire_reader::f32() {
 glm::vec3 wire_reader::vec3() {
     const float x = f32(), y = f32(), z = f32();
     return {x, y, z};
+}
+
+glm::vec4 wire_reader::vec4() {
+    const float x = f32(), y = f32(), z = f32(), w = f32();
+    return {x, y, z, w};
+}
+
+glm::mat4 wire_reader::mat4() {
+    glm::mat4 m;
+    for (int column = 0; column < 4; ++column) m[column] = vec4();
+    return m;
 }
 
 glm::quat wire_reader::quat_wxyz() {

@@ -21,6 +21,8 @@ struct wire_error : std::runtime_error {
 void put_bone_pose(fw::byte_writer& out, const bone_pose& p);
 void put_bone_poses(fw::byte_writer& out, const std::vector<bone_pose>& poses); // count, then each
 void put_text(fw::byte_writer& out, const std::string& text);                   // length, then bytes
+void put_vec4(fw::byte_writer& out, const glm::vec4& v);
+void put_mat4(fw::byte_writer& out, const glm::mat4& m); // column by column, as OpenGL takes it
 
 class wire_reader {
   public:
@@ -30,6 +32,8 @@ class wire_reader {
     std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
     float f32();
     glm::vec3 vec3();
+    glm::vec4 vec4();
+    glm::mat4 mat4();
     glm::quat quat_wxyz();
     bone_pose pose();
     // A count, then that many transforms; the count may not exceed `max_count`.

@@ -14,7 +14,8 @@
 
 namespace grader {
 
-inline constexpr std::uint32_t golden_format_version = 1;
+// 2: stage 3's requests carry view and projection, and its replies each vertex's gl_Position.
+inline constexpr std::uint32_t golden_format_version = 2;
 
 struct golden_data {
     // JSON: the format version, the model and the config keys that shape the questions, so that a

@@ -161,6 +161,28 @@ constexpr translation entries[] = {
      "нормали повёрнуты кватернионом, прочитанным как (x, y, z, w)"},
     {"the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + bone_translation",
      "масштаб не учитывается: кость переводит p в bone_scale * rotate(bone_rotation, p) + bone_translation"},
+    {"not skinned: in_position is used as it is, without the bones' transforms",
+     "без скиннинга: in_position взят как есть, без преобразований костей"},
+    {"normals transformed by each bone's inverse transpose, which divides by the bone's scale: where two "
+     "bones of different scale meet, the blend tilts; the slides transform normals as positions, without "
+     "the translation: bone_scale * rotate(bone_rotation, normal)",
+     "нормали преобразованы обратной транспонированной матрицей каждой кости, а она делит на масштаб кости: "
+     "там, где встречаются две кости с разным масштабом, смешанная нормаль наклоняется; по слайдам нормали "
+     "преобразуются как положения, но без сдвига: bone_scale * rotate(bone_rotation, normal)"},
+    {"normals transformed by the inverse of each bone's matrix: it turns them the other way; the slides "
+     "transform normals as positions, without the translation",
+     "нормали преобразованы обратной матрицей каждой кости: она поворачивает их в обратную сторону; по "
+     "слайдам нормали преобразуются как положения, но без сдвига"},
+    {"normals transformed by the inverse transpose of the weighed sum of the bones' matrices: the slides "
+     "weigh the bones' normals as positions, without the translation: in_bone_weight.x * bone_scale * "
+     "rotate(bone_rotation, normal) + ...",
+     "нормали преобразованы обратной транспонированной матрицей от взвешенной суммы матриц костей: по "
+     "слайдам нормали костей смешиваются с весами, как положения, но без сдвига: in_bone_weight.x * "
+     "bone_scale * rotate(bone_rotation, normal) + ..."},
+    {"normals transformed by the inverse of the weighed sum of the bones' matrices: the slides weigh the "
+     "bones' normals as positions, without the translation",
+     "нормали преобразованы обратной матрицей от взвешенной суммы матриц костей: по слайдам нормали костей "
+     "смешиваются с весами, как положения, но без сдвига"},
 
     // Stage 3: how the two bones are weighed, where `model` comes in.
     {"one bone only: the second bone in in_bone_id.y and the weights in in_bone_weight are not used",
@@ -177,6 +199,20 @@ constexpr translation entries[] = {
      "первый вес взят для обеих костей: in_bone_weight.y относится к in_bone_id.y"},
     {"the second weight is used for both bones: in_bone_weight.x goes with in_bone_id.x",
      "второй вес взят для обеих костей: in_bone_weight.x относится к in_bone_id.x"},
+    {"the translations are added without their weights: weigh each bone's whole result, in_bone_weight.x * "
+     "(bone_scale * rotate(bone_rotation, p) + bone_translation) + ...",
+     "сдвиги прибавлены без весов: умножайте на вес весь результат кости, in_bone_weight.x * (bone_scale * "
+     "rotate(bone_rotation, p) + bone_translation) + ..."},
+    {"only the first bone's translation is added, and without its weight: weigh each bone's whole result, "
+     "in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + bone_translation) + ...",
+     "прибавлен только сдвиг первой кости, и без веса: умножайте на вес весь результат кости, "
+     "in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + bone_translation) + ..."},
+    {"the first bone's translation is added without its weight: weigh each bone's whole result, translation "
+     "included",
+     "сдвиг первой кости прибавлен без веса: умножайте на вес весь результат кости, вместе со сдвигом"},
+    {"the second bone's translation is added without its weight: weigh each bone's whole result, "
+     "translation included",
+     "сдвиг второй кости прибавлен без веса: умножайте на вес весь результат кости, вместе со сдвигом"},
     {"the model matrix is missing: apply `model` after the skeletal transforms",
      "нет матрицы модели: примените `model` после преобразований костей"},
     {"the model matrix is applied in the wrong place: first the bones, then `model`",
@@ -185,6 +221,30 @@ constexpr translation entries[] = {
      "нет матрицы модели: примените mat3(model) после преобразований костей"},
     {"the model matrix is applied in the wrong place: first the bones, then mat3(model)",
      "матрица модели применена не там: сначала кости, потом mat3(model)"},
+    {"the model matrix is applied twice: apply `model` once, after the skeletal transforms",
+     "матрица модели применена дважды: примените `model` один раз, после преобразований костей"},
+    {"the model matrix is applied twice: apply mat3(model) once, after the skeletal transforms",
+     "матрица модели применена дважды: примените mat3(model) один раз, после преобразований костей"},
+    {"the model matrix's translation is applied to normals: a normal is a direction; use mat3(model), or "
+     "model * vec4(normal, 0.0)",
+     "к нормалям применён сдвиг матрицы модели: нормаль — это направление; используйте mat3(model) или "
+     "model * vec4(normal, 0.0)"},
+    {"normals turned by the inverse of model's rotation (inverse(model) or transpose(model) alone): use "
+     "mat3(model), or its inverse transpose, transpose(inverse(mat3(model)))",
+     "нормали повёрнуты обратным поворотом матрицы модели (одно только inverse(model) или transpose(model)): "
+     "используйте mat3(model) или обратную к ней транспонированную, transpose(inverse(mat3(model)))"},
+
+    // Stage 3: how gl_Position takes the world position to the screen.
+    {"the view matrix is missing: gl_Position = projection * view * (the world position)",
+     "нет матрицы вида: gl_Position = projection * view * (положение в мировых координатах)"},
+    {"the projection matrix is missing: gl_Position = projection * view * (the world position)",
+     "нет матрицы проекции: gl_Position = projection * view * (положение в мировых координатах)"},
+    {"view and projection are missing: gl_Position = projection * view * (the world position)",
+     "нет матриц вида и проекции: gl_Position = projection * view * (положение в мировых координатах)"},
+    {"view and projection are multiplied in the wrong order: gl_Position = projection * view * (the world "
+     "position)",
+     "матрицы вида и проекции перемножены не в том порядке: gl_Position = projection * view * (положение в "
+     "мировых координатах)"},
 
     // Stage 3: the diagnosis and its details.
     {"wrong counts in the reply", "в ответе неверное число поз или вершин"},
@@ -195,21 +255,37 @@ constexpr translation entries[] = {
     {"they differ from the reference's", "они отличаются от эталонных"},
     {"positions: {0}", "положения: {0}"},
     {"normals: {0}", "нормали: {0}"},
-    {"{0}; the positions are right", "{0}; положения верны"},
-    {"{0}; the normals are right", "{0}; нормали верны"},
-    {"positions: {0}; normals: {1}", "положения: {0}; нормали: {1}"},
+    {"it differs from the reference's", "он отличается от эталонного"},
+    {"it differs from the reference's, though gl_Position is right: compute both from the same skinned point",
+     "он отличается от эталонного, хотя gl_Position верен: вычисляйте оба из одной и той же точки после "
+     "скиннинга"},
+    {"gl_Position (what is drawn): {0}", "gl_Position (то, что рисуется): {0}"},
+    {"the position output (world space, for the lighting): {0}",
+     "выход position (мировые координаты, для освещения): {0}"},
+    {"the positions are right", "положения верны"},
+    {"the normals are right", "нормали верны"},
+    {"gl_Position is right", "gl_Position верен"},
+    {"gl_Position and the normals are right", "gl_Position и нормали верны"},
+    {"the position output is right", "выход position верен"},
+    {"the position output and the normals are right", "выход position и нормали верны"},
+    {"{0}; {1}", "{0}; {1}"},
     {"first wrong position: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
      "первое неверное положение: вершина {0} (кости {1}, {2}, веса {3}/255, {4}/255), {5}"},
     {"first wrong normal: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
      "первая неверная нормаль: вершина {0} (кости {1}, {2}, веса {3}/255, {4}/255), {5}"},
+    {"first wrong gl_Position: vertex {0} (bones {1}, {2}, weights {3}/255, {4}/255) in {5}",
+     "первый неверный gl_Position: вершина {0} (кости {1}, {2}, веса {3}/255, {4}/255), {5}"},
+    {"gl_Position: {0}", "gl_Position: {0}"},
     {"position: {0}", "положение: {0}"},
     {"normal: {0}", "нормаль: {0}"},
-    {"tolerance: {0} for positions, {1} for unit normals",
-     "допуск: {0} для положений, {1} для единичных нормалей"},
+    {"tolerance: {0} for positions and gl_Position, {1} for unit normals",
+     "допуск: {0} для положений и gl_Position, {1} для единичных нормалей"},
     {"position of vertex {0} (bones {1}, {2}), worst in {3}",
      "положение вершины {0} (кости {1}, {2}), хуже всего: {3}"},
     {"normal of vertex {0} (bones {1}, {2}), worst in {3}",
      "нормаль вершины {0} (кости {1}, {2}), хуже всего: {3}"},
+    {"gl_Position of vertex {0} (bones {1}, {2}), worst in {3}",
+     "gl_Position вершины {0} (кости {1}, {2}), хуже всего: {3}"},
 };
 
 } // namespace

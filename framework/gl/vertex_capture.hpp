@@ -18,8 +18,11 @@ struct captured_vertex {
 
 // The varyings a program must be linked with (link_program's feedback_varyings) to be captured.
 inline const std::vector<const char*> capture_varyings = {"position", "normal", "gl_Position"};
+// The same for a shader that never writes gl_Position (which then cannot be captured).
+inline const std::vector<const char*> capture_varyings_without_clip = {"position", "normal"};
 
 // Runs `program` (in use, uniforms set) over every vertex of `mesh` with rasterisation off.
-std::vector<captured_vertex> capture_vertices(const gpu_mesh& mesh);
+// `with_clip`: whether it was linked with capture_varyings (else `clip` is left zero).
+std::vector<captured_vertex> capture_vertices(const gpu_mesh& mesh, bool with_clip = true);
 
 } // namespace fw

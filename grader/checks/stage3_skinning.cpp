@@ -50,11 +50,17 @@ test_matrices test_camera() {
             glm::perspective(glm::radians(60.f), 1.25f, 0.1f, 20.f)};
 }
 
-std::vector<frame> read_frames(const std::string& payload, std::size_t sets, std::size_t vertices) {
+struct captured {
+    std::vector<frame> frames;
+    bool drawn = true; // whether the shader writes gl_Position at all
+};
+
+captured read_frames(const std::string& payload, std::size_t sets, std::size_t vertices) {
     wire_reader in(payload);
     if (in.u32() != sets || in.u32() != vertices) throw wire_error(tr("wrong counts in the reply"));
-    std::vector<frame> result(sets, frame(vertices));
-    for (frame& f : result)
+    captured result{std::vector<frame>(sets, frame(vertices))};
+    result.drawn = in.u32() != 0;
+    for (frame& f : result.frames)
         for (skinned& v : f) {
             v.position = in.vec3(), v.normal = in.vec3(), v.clip = in.vec4();
             // The fragment shader normalises what it gets: a shader that leaves that to it is right.
@@ -127,9 +133,11 @@ const std::vector<way> point_ways{
 const std::vector<way> normal_ways{
     {nothing, [](const bone_pose& b, const glm::vec3& n) { return apply_to_direction(b, n); }},
     {[] {
-         return tr("normals rotated without the bone's scale: where two bones of different scale meet, the "
-                   "blend tilts; use bone_scale * rotate(bone_rotation, normal) as for positions, without "
-                   "the translation");
+         return tr(
+             "normals rotated without the bone's scale (or each bone's normal normalised before the two "
+             "are weighed): where two bones of different scale meet, the blend tilts; use bone_scale * "
+             "rotate(bone_rotation, normal) as for positions, without the translation, and normalise "
+             "only the sum");
      },
      [](const bone_pose& b, const glm::vec3& n) { return b.rotation * n; }},
     {[] {
@@ -234,9 +242,30 @@ const std::vector<weighing> weighings{
                    "result, translation included");
      },
      as_given, [](glm::vec2 w) { return glm::vec2(w.x, 1); }},
+    // The other way round: in_bone_weight.x * bone_translation + bone_scale * rotate(...), the weight
+    // on the translation alone.
+    {[] {
+         return tr("only the translations are weighed: the scaled and rotated points are added without their "
+                   "weights; weigh each bone's whole result, in_bone_weight.x * (bone_scale * "
+                   "rotate(bone_rotation, p) + bone_translation) + ...");
+     },
+     [](glm::vec2) { return glm::vec2(1, 1); }, as_given},
+    {[] {
+         return tr("the first bone's scaled and rotated point is added without its weight: weigh each bone's "
+                   "whole result, in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + "
+                   "bone_translation)");
+     },
+     [](glm::vec2 w) { return glm::vec2(1, w.y); }, as_given},
+    {[] {
+         return tr(
+             "the second bone's scaled and rotated point is added without its weight: weigh each bone's "
+             "whole result, in_bone_weight.y * (bone_scale * rotate(bone_rotation, p) + "
+             "bone_translation)");
+     },
+     [](glm::vec2 w) { return glm::vec2(w.x, 1); }, as_given},
 };
 
-enum class model_place { after, missing, before, twice, with_translation, inverted };
+enum class model_place { after, missing, before, twice, without_translation, with_translation, inverted };
 // The places both lists share come first, in the same order: a rule found for the positions is
 // tried for the normals by its index (rule_taken's `prefer`).
 const std::vector<std::pair<model_place, words>> point_model_places{
@@ -248,6 +277,11 @@ const std::vector<std::pair<model_place, words>> point_model_places{
     {model_place::twice,
      [] {
          return tr("the model matrix is applied twice: apply `model` once, after the skeletal transforms");
+     }},
+    {model_place::without_translation,
+     [] {
+         return tr("the model matrix's translation is missing: a point is multiplied as vec4(p, 1.0), not "
+                   "vec4(p, 0.0)");
      }},
 };
 const std::vector<std::pair<model_place, words>> normal_model_places{
@@ -297,6 +331,14 @@ const std::vector<camera_way> cameras{
                    "(the world position)");
      },
      [](const test_matrices& m) { return m.view * m.projection; }},
+    // Applied to the world position with w = 0 (a vec4(..., 0.0), or a world vec4 kept from
+    // model * vec4(p, 0.0)): projection * view then neither moves nor divides it as a point.
+    {[] { return tr("gl_Position is made of a vec4 with w = 0: a point is vec4(position, 1.0)"); },
+     [](const test_matrices& m) {
+         glm::mat4 without_w(1.f);
+         without_w[3][3] = 0.f;
+         return m.projection * m.view * without_w;
+     }},
 };
 
 struct skinning_rule {
@@ -334,6 +376,9 @@ glm::vec4 skin_vertex(const vertex& v, const std::vector<bone_pose>& bones, cons
         break;
     case model_place::twice:
         sum = moved(moved(sum));
+        break;
+    case model_place::without_translation:
+        sum = turn * sum;
         break;
     case model_place::with_translation:
         sum = glm::vec3(m.model * glm::vec4(sum, 1.f));
@@ -516,7 +561,7 @@ check_result check_stage3(const grading_context& context,
     if (!expected_reply.ok)
         throw grader_error(tr("the reference failed stage 3: {0}", {expected_reply.problem}));
     const std::vector<frame> expected =
-        read_frames(expected_reply.payload, reference_globals.size(), vertices);
+        read_frames(expected_reply.payload, reference_globals.size(), vertices).frames;
 
     const task_reply reply = context.student_shader.run(task::skinning, request.data());
     if (!reply.ok) {
@@ -529,8 +574,10 @@ check_result check_stage3(const grading_context& context,
         return errored(result, reply);
     }
     std::vector<frame> got;
+    bool drawn_written = true;
     try {
-        got = read_frames(reply.payload, reference_globals.size(), vertices);
+        captured c = read_frames(reply.payload, reference_globals.size(), vertices);
+        got = std::move(c.frames), drawn_written = c.drawn;
     } catch (const wire_error& e) {
         return errored(result, reply, tr("sent a malformed reply: {0}", {e.what()}));
     }
@@ -544,11 +591,12 @@ check_result check_stage3(const grading_context& context,
             wrong[part] = {first_wrong(expected[k], got[k], part, tolerance_of(tol, part)), k};
         right[part] = wrong[part].first < 0;
     }
+    if (!drawn_written) right[drawn] = false, wrong[drawn] = {-1, 0}; // no values to show
     if (right[drawn] && right[world] && right[normals]) return passed(result);
 
     // The skeleton's shader passes the rest pose through `model`: the identity transforms' output.
     const std::vector<bone_pose> identity(max_bones);
-    bool unskinned = true;
+    bool unskinned = drawn_written; // the skeleton draws the rest pose
     for (std::size_t j = 0; j < got.size() && unskinned; ++j)
         for (std::size_t i = 0; i < vertices && unskinned; ++i)
             for (int part = 0; part < outputs && unskinned; ++part) {
@@ -562,10 +610,11 @@ check_result check_stage3(const grading_context& context,
 
     // gl_Position drawn from the world position is one answer with it: "positions". Otherwise each
     // is explained apart.
-    const bool together = right[drawn] == right[world] && drawn_from_world(got, matrices, 2 * tol[0]);
+    const bool together =
+        drawn_written && right[drawn] == right[world] && drawn_from_world(got, matrices, 2 * tol[0]);
     std::optional<skinning_rule> rule[outputs];
     for (int part : {drawn, world})
-        if (!right[part] && !(together && part == drawn))
+        if (!right[part] && !(together && part == drawn) && !(part == drawn && !drawn_written))
             rule[part] = rule_taken(context.human, reference_globals, got, matrices, part, 2 * tol[0]);
     if (!right[normals])
         rule[normals] = rule_taken(context.human, reference_globals, got, matrices, normals, 2 * tol[1],
@@ -576,6 +625,10 @@ check_result check_stage3(const grading_context& context,
     if (diagnosis.empty()) {
         const auto said = [&](int part) {
             if (rule[part]) return rule_text(*rule[part], part);
+            if (part == drawn && !drawn_written)
+                return tr(
+                    "it is never written, so nothing is drawn: end main() with gl_Position = projection * "
+                    "view * vec4(position, 1.0)");
             if (part == normals || together) return tr("they differ from the reference's");
             if (part == world && right[drawn])
                 return tr(
@@ -630,8 +683,8 @@ check_result check_stage3(const grading_context& context,
     details.push_back(tr("tolerance: {0} for positions and gl_Position, {1} for unit normals",
                          {number(tol[0]), number(tol[1])}));
     failed(result, verdict::fail, diagnosis, details);
-    const int worst = !right[drawn] ? drawn : !right[world] ? world : normals;
-    result.worst = worst_vertices(context, expected, got, worst, tolerance_of(tol, worst));
+    const int worst = wrong[drawn].first >= 0 ? drawn : !right[world] ? world : normals;
+    if (!right[worst]) result.worst = worst_vertices(context, expected, got, worst, tolerance_of(tol, worst));
     result.points = 0;
     for (int part = 0; part < outputs; ++part)
         if (right[part]) result.points += result.max_points * share[part];

@@ -146,11 +146,13 @@ constexpr translation entries[] = {
      "axis part, as rotate() takes it",
      "кватернион прочитан как (x, y, z, w): в bone_rotation лежит (w, x, y, z), так что его .x — это w, а "
      ".yzw — векторная часть, как и принимает rotate()"},
-    {"normals rotated without the bone's scale: where two bones of different scale meet, the blend tilts; "
-     "use bone_scale * rotate(bone_rotation, normal) as for positions, without the translation",
-     "нормали повёрнуты без масштаба кости: там, где встречаются две кости с разным масштабом, смешанная "
-     "нормаль наклоняется; используйте bone_scale * rotate(bone_rotation, normal), как для положений, но "
-     "без сдвига"},
+    {"normals rotated without the bone's scale (or each bone's normal normalised before the two are "
+     "weighed): where two bones of different scale meet, the blend tilts; use bone_scale * "
+     "rotate(bone_rotation, normal) as for positions, without the translation, and normalise only the sum",
+     "нормали повёрнуты без масштаба кости (или нормаль каждой кости нормализована до смешивания с весами): "
+     "там, где встречаются две кости с разным масштабом, смешанная нормаль наклоняется; используйте "
+     "bone_scale * rotate(bone_rotation, normal), как для положений, но без сдвига, и нормализуйте только "
+     "сумму"},
     {"translation applied to normals: a normal is a direction, so use only scale and rotation for it",
      "к нормалям применён сдвиг: нормаль — это направление, для неё нужны только масштаб и поворот"},
     {"normals not skinned: they stay as in the rest pose; rotate them with the bones too",
@@ -213,6 +215,20 @@ constexpr translation entries[] = {
     {"the second bone's translation is added without its weight: weigh each bone's whole result, "
      "translation included",
      "сдвиг второй кости прибавлен без веса: умножайте на вес весь результат кости, вместе со сдвигом"},
+    {"only the translations are weighed: the scaled and rotated points are added without their weights; "
+     "weigh each bone's whole result, in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + "
+     "bone_translation) + ...",
+     "на веса умножены только сдвиги: масштабированные и повёрнутые точки прибавлены без весов; умножайте "
+     "на вес весь результат кости, in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + "
+     "bone_translation) + ..."},
+    {"the first bone's scaled and rotated point is added without its weight: weigh each bone's whole result, "
+     "in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + bone_translation)",
+     "масштабированная и повёрнутая точка первой кости прибавлена без веса: умножайте на вес весь результат "
+     "кости, in_bone_weight.x * (bone_scale * rotate(bone_rotation, p) + bone_translation)"},
+    {"the second bone's scaled and rotated point is added without its weight: weigh each bone's whole "
+     "result, in_bone_weight.y * (bone_scale * rotate(bone_rotation, p) + bone_translation)",
+     "масштабированная и повёрнутая точка второй кости прибавлена без веса: умножайте на вес весь результат "
+     "кости, in_bone_weight.y * (bone_scale * rotate(bone_rotation, p) + bone_translation)"},
     {"the model matrix is missing: apply `model` after the skeletal transforms",
      "нет матрицы модели: примените `model` после преобразований костей"},
     {"the model matrix is applied in the wrong place: first the bones, then `model`",
@@ -223,6 +239,8 @@ constexpr translation entries[] = {
      "матрица модели применена не там: сначала кости, потом mat3(model)"},
     {"the model matrix is applied twice: apply `model` once, after the skeletal transforms",
      "матрица модели применена дважды: примените `model` один раз, после преобразований костей"},
+    {"the model matrix's translation is missing: a point is multiplied as vec4(p, 1.0), not vec4(p, 0.0)",
+     "нет сдвига матрицы модели: точку умножают как vec4(p, 1.0), а не vec4(p, 0.0)"},
     {"the model matrix is applied twice: apply mat3(model) once, after the skeletal transforms",
      "матрица модели применена дважды: примените mat3(model) один раз, после преобразований костей"},
     {"the model matrix's translation is applied to normals: a normal is a direction; use mat3(model), or "
@@ -245,6 +263,12 @@ constexpr translation entries[] = {
      "position)",
      "матрицы вида и проекции перемножены не в том порядке: gl_Position = projection * view * (положение в "
      "мировых координатах)"},
+    {"gl_Position is made of a vec4 with w = 0: a point is vec4(position, 1.0)",
+     "gl_Position получен из vec4 с w = 0: точка — это vec4(position, 1.0)"},
+    {"it is never written, so nothing is drawn: end main() with gl_Position = projection * view * "
+     "vec4(position, 1.0)",
+     "он нигде не записывается, и ничего не рисуется: закончите main() строкой gl_Position = projection * "
+     "view * vec4(position, 1.0)"},
 
     // Stage 3: the diagnosis and its details.
     {"wrong counts in the reply", "в ответе неверное число поз или вершин"},

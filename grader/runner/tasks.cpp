@@ -83,23 +83,37 @@ std::string uniforms(const task_context& context, wire_reader& in) {
 
 // Stage 3: the student's vertex shader on every vertex of the model, for each set of transforms
 // sent, with the grader's own uniform upload and matrices: its `position`, `normal` and
-// `gl_Position`.
+// `gl_Position`. The reply: the counts of sets and vertices, whether gl_Position is written, then
+// each vertex of each set (gl_Position zero where it is not written).
 std::string skinning(const task_context& context, wire_reader& in) {
     const model m = load(context);
     const auto gl = make_context();
     const glm::mat4 model_matrix = in.mat4(), view = in.mat4(), projection = in.mat4();
 
     GLuint program = 0;
+    bool drawn =
+        true; // whether the shader writes gl_Position: transform feedback cannot capture it otherwise
     try {
         const std::string source = fw::read_text_file(context.vertex_shader);
         const std::string name = context.vertex_shader.filename().string();
         // Linked with the course's fragment shader, as the program draws it: its outputs must
         // match what the fragment shader reads.
         const std::filesystem::path fragment = context.source_dir / "shaders/shading.frag";
-        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name),
-                                    fw::compile_shader(GL_FRAGMENT_SHADER, fw::read_text_file(fragment),
-                                                       fragment.filename().string())},
-                                   name, fw::capture_varyings);
+        const std::string fragment_source = fw::read_text_file(fragment);
+        const auto linked = [&](const std::vector<const char*>& varyings) {
+            return fw::link_program(
+                {fw::compile_shader(GL_VERTEX_SHADER, source, name),
+                 fw::compile_shader(GL_FRAGMENT_SHADER, fragment_source, fragment.filename().string())},
+                name, varyings);
+        };
+        try {
+            program = linked(fw::capture_varyings);
+        } catch (const fw::shader_error&) {
+            // Where the shader links without gl_Position, that is its only fault here: the grader
+            // says so, and judges the rest. Otherwise this link's errors are the shader's own.
+            program = linked(fw::capture_varyings_without_clip);
+            drawn = false;
+        }
     } catch (const std::exception& e) {
         throw shader_failure(e.what());
     }
@@ -114,10 +128,11 @@ std::string skinning(const task_context& context, wire_reader& in) {
     const std::uint32_t sets = count(in);
     out.u32(sets);
     out.u32(static_cast<std::uint32_t>(m.skin.vertices.size()));
+    out.u32(drawn ? 1 : 0);
     for (std::uint32_t k = 0; k < sets; ++k) {
         const std::vector<bone_pose> poses = in.poses(max_bones);
         fill_bone_uniforms(locations, poses);
-        for (const fw::captured_vertex& v : fw::capture_vertices(mesh))
+        for (const fw::captured_vertex& v : fw::capture_vertices(mesh, drawn))
             out.vec3(v.position), out.vec3(v.normal), put_vec4(out, v.clip);
     }
     return out.data();

@@ -269,6 +269,10 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
                 << id << " diagnosis: " << result["diagnosis"]
                 << "\nexpected it to mention: " << c["diagnosis"];
             EXPECT_LT(result["points"].get<double>(), result["max_points"].get<double>());
+            if (c.contains("points")) {
+                EXPECT_EQ(result["points"].get<double>(), c["points"].get<double>()) << id << ":\n"
+                                                                                     << g.output;
+            }
         } else {
             EXPECT_EQ(result["verdict"], "pass") << id << " should not be affected by " << name << ":\n"
                                                  << g.output;

@@ -1,5 +1,6 @@
 // Stage 3. Skinning in the shader: the student's skinning.vert on every vertex of the model,
 // captured by transform feedback, with the reference's bone transforms uploaded by the grader.
+// Its three outputs are judged apart: gl_Position, the world position and the normal.
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
@@ -7,10 +8,8 @@
 #include "runner/wire.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
-#include <functional>
 #include <optional>
 
 namespace grader {

@@ -81,11 +81,24 @@ check_result& errored(check_result& result, const task_reply& reply) {
 }
 
 check_result& errored(check_result& result, const task_reply& reply, const std::string& problem) {
-    result.outcome = verdict::error;
-    result.points = 0;
-    result.diagnosis = problem;
+    const fault blame = reply.ok ? fault::grader : reply.blame;
+    if (blame == fault::student) {
+        result.outcome = verdict::fail;
+        result.points = 0;
+        result.diagnosis = problem;
+    } else {
+        could_not_run(result, blame == fault::machine ? error_cause::machine : error_cause::grader, problem);
+    }
     // The first lines of what the code printed, if anything: often the best clue to a crash.
     if (!reply.output.empty()) result.details.push_back(tr("it printed: {0}", {reply.output.substr(0, 300)}));
+    return result;
+}
+
+check_result& could_not_run(check_result& result, error_cause cause, const std::string& problem) {
+    result.outcome = verdict::error;
+    result.cause = cause;
+    result.points = 0;
+    result.diagnosis = tr("the grader could not run this check: {0}", {problem});
     return result;
 }
 

@@ -40,9 +40,15 @@ std::vector<bone_pose> random_transforms(std::uint32_t seed, int count);
 // language.
 check_result start_check(const grading_context& context, const char* id, const std::string& title);
 
-// Marks `result` as not run to the end, with the child's problem (or `problem`) as the diagnosis.
+// A task that gave no usable answer, with the child's problem (or `problem`) as the diagnosis:
+// failed when that is the student's code's doing (reply.blame: a crash, an exception, a limit),
+// an error of the grader or the machine otherwise (could_not_run). A reply that came back whole
+// but cannot be read was written by the grader's own runner.
 check_result& errored(check_result& result, const task_reply& reply);
 check_result& errored(check_result& result, const task_reply& reply, const std::string& problem);
+
+// Marks `result` as an error: the grader could not run it, for `cause` (never the student's).
+check_result& could_not_run(check_result& result, error_cause cause, const std::string& problem);
 
 // The first `max` non-empty lines of a compiler's or driver's log, only those containing
 // `containing` when it is given.

@@ -84,6 +84,29 @@ student_choices choices(const grading_context& context) {
     return c;
 }
 
+// What is wrong with the poses and parameter a frame was drawn at, in the student's terms, or
+// empty: a pose the model does not have (the runner then draws nothing), a t that is no number in
+// [0, 1], an eased t that is no number. Only the student's own answers can be wrong (the reference's
+// poses and t, drawn where the student chose another valid rate, are the reference's).
+std::string answer_problem(const drawn_frame& f, int pose_count) {
+    const pose_blend& b = f.blend;
+    for (const int index : {b.current, b.next})
+        if (index < 0 || index >= pose_count)
+            return tr("choose_poses gave pose {0}, but the poses are 0 to {1} (current {2}, next {3}): wrap "
+                      "around with % pose_count",
+                      {std::to_string(index), std::to_string(pose_count - 1), std::to_string(b.current),
+                       std::to_string(b.next)});
+    if (!std::isfinite(b.t) || b.t < 0 || b.t > 1)
+        return tr("choose_poses gave t {0}: t must lie in [0, 1]", {number(b.t)});
+    if (!std::isfinite(f.eased)) return tr("ease({0}) gave {1}, which is not a number", {number(b.t), number(f.eased)});
+    return "";
+}
+
+bool drawn(const drawn_frame& f, int pose_count) {
+    return f.blend.current >= 0 && f.blend.current < pose_count && f.blend.next >= 0 &&
+           f.blend.next < pose_count;
+}
+
 // At a set time as the student's program draws it; or, where the student chose another valid rate
 // or easing, at the reference's poses and t (eased by the student's own easing unless that is the
 // valid other one).
@@ -193,6 +216,8 @@ check_result check_images(const grading_context& context) {
     std::filesystem::create_directories(dir);
     const grader_compare_frame_fn compare = image_comparison();
     const tolerances& tol = context.config.tolerance;
+    const int pose_count = static_cast<int>(context.human.poses.size());
+    std::string first_problem; // what the student's code answered that cannot be drawn right
     int matching = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {
         const std::string name = time_name(times[k]);
@@ -211,9 +236,17 @@ check_result check_images(const grading_context& context) {
             ++matching;
             continue;
         }
-        result.details.push_back(tr("time {0}: {1} pixels ({2}%) differ; see images/diff_{3}.png",
-                                    {number(times[k]), std::to_string(c.failing),
-                                     number(static_cast<float>(100.0 * c.fraction)), name}));
+        const std::string problem = answer_problem(student_frames[k], pose_count);
+        if (first_problem.empty() && !problem.empty())
+            first_problem = tr("at time {0}: {1}", {number(times[k]), problem});
+        if (!drawn(student_frames[k], pose_count))
+            result.details.push_back(tr("time {0}: nothing drawn: {1}", {number(times[k]), problem}));
+        else
+            result.details.push_back(tr("time {0}: {1} pixels ({2}%) differ; see images/diff_{3}.png",
+                                        {number(times[k]), std::to_string(c.failing),
+                                         number(static_cast<float>(100.0 * c.fraction)), name}));
+        if (drawn(student_frames[k], pose_count) && !problem.empty())
+            result.details.push_back(tr("at time {0}: {1}", {number(times[k]), problem}));
     }
     if (context.config.animation_strip && !context.config.hidden_inputs)
         result.strip = draw_strip(context, chosen, compare);
@@ -222,6 +255,7 @@ check_result check_images(const grading_context& context) {
     result.points = result.max_points * matching / static_cast<double>(times.size());
     result.diagnosis = tr("{0} of {1} frames differ from the reference's",
                           {std::to_string(times.size() - matching), std::to_string(times.size())});
+    if (!first_problem.empty()) result.diagnosis += "; " + first_problem;
     return result;
 }
 

@@ -326,7 +326,7 @@ check_result check_stage3(const grading_context& context,
     const task_reply reply = context.student_shader.run(task::skinning, request.data());
     if (!reply.ok) {
         if (reply.status == reply_status::shader_error) {
-            result.outcome = verdict::error;
+            result.outcome = verdict::fail;
             result.diagnosis = tr("the shader does not compile or link");
             result.details = log_lines(reply.problem, 8);
             return result;

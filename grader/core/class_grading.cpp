@@ -39,6 +39,7 @@ grade_report grade_or_zero(grade_request request, const gathered& work) {
         missing.id = "submission";
         missing.title = tr("Submission");
         missing.outcome = verdict::error;
+        missing.cause = error_cause::submission;
         missing.diagnosis = e.what();
         for (const auto& [id, points] : request.config.points) missing.max_points += points;
         if (request.config.hidden.enabled && !request.golden)

@@ -23,12 +23,14 @@
 namespace grader {
 namespace {
 
-// When the C++ source does not compile, stages 1, 2, 4, 5 and the images cannot run; stage 3
-// (the shader alone) still can.
+// When the C++ source does not compile, stages 1, 2, 4, 5 and the images cannot run (they fail:
+// the source is the student's); stage 3 (the shader alone) still can.
 check_result not_compiled(const grading_context& context, const char* id, const std::string& title,
                           const stages_build& build) {
     check_result r = start_check(context, id, title);
-    r.outcome = verdict::error;
+    if (!build.compiler_started)
+        return could_not_run(r, error_cause::machine, tr("the compiler could not start: {0}", {build.log}));
+    r.outcome = verdict::fail;
     r.diagnosis = tr("stages.cpp does not compile");
     r.details = log_lines(build.log, 6, "error");
     if (r.details.empty() && !build.log.empty()) r.details.push_back(build.log.substr(0, 400));

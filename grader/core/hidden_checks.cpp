@@ -63,6 +63,7 @@ check_result combine_hidden(const check_result& public_result, const std::vector
     }
     const check_result& c = first_short->checks.at(index);
     r.outcome = c.outcome;
+    r.cause = c.cause;
     // Right where the kit could check, wrong elsewhere: the answers may be written into the code.
     const bool public_only = public_result.outcome == verdict::pass;
     const std::string diagnosis = first_short->where + ", " + c.diagnosis;

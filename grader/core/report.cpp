@@ -22,6 +22,20 @@ const char* to_string(verdict v) {
     return "error";
 }
 
+const char* to_string(error_cause c) {
+    switch (c) {
+    case error_cause::grader:
+        return "grader";
+    case error_cause::machine:
+        return "machine";
+    case error_cause::submission:
+        return "submission";
+    case error_cause::none:
+        break;
+    }
+    return "";
+}
+
 std::string model_summary::text() const {
     return folder + " (" + plural(bones, "{0} bone|{0} bones") + ", " + plural(poses, "{0} pose|{0} poses") +
            ", " + plural(vertices, "{0} vertex|{0} vertices") + ")";

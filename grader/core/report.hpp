@@ -12,10 +12,21 @@ enum class verdict {
     pass,            // matches the reference within the stated tolerance
     fail,            // runs, but gives wrong results
     not_implemented, // still returns the skeleton's neutral value
-    error,           // did not run to the end: compile error, crash, timeout, limit
+    error,           // the grader could not run the check (error_cause says why): never the student's fault
 };
 
 const char* to_string(verdict v);
+
+// Whose fault an error is. A fault of the student's code (it does not compile, crashes, throws,
+// loops, hits a limit, returns what cannot be used) is a fail, never an error.
+enum class error_cause {
+    none,       // not an error
+    grader,     // the grader's own code: its runner failed, or sent a reply it cannot read
+    machine,    // the machine: a child process or the compiler cannot start, no OpenGL context
+    submission, // nothing to grade (a class's row): the two files are not there, the archive was refused
+};
+
+const char* to_string(error_cause c); // "grader", "machine", "submission"; "" for none
 
 // What the HTML report draws besides the words (report/html_report.hpp); the checks fill in what
 // they measured, the other writers leave it out or list it.
@@ -62,6 +73,7 @@ struct check_result {
     std::vector<frame_picture> frames{}; // the images check
     std::vector<strip_picture> strip{};  // the images check
     sampled_curve curve{};               // stage 5
+    error_cause cause = error_cause::none; // verdict::error only
 };
 
 // The model the submission was graded on (grade --model), for whoever reads the grade later.

@@ -220,6 +220,7 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
     reply.output = outcome.output;
     if (!outcome.started) {
         reply.problem = tr("could not start: {0}", {outcome.output});
+        reply.blame = fault::machine;
         return reply;
     }
     if (outcome.timed_out) {
@@ -254,6 +255,8 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
         return reply;
     }
     reply.ok = reply.status == reply_status::ok;
+    if (reply.status == reply_status::runner_error) reply.blame = fault::grader;
+    if (reply.status == reply_status::machine_error) reply.blame = fault::machine;
     // The runner reports an allocation that the memory limit refused as the exception it is.
     if (reply.status == reply_status::exception) {
         const bool refused_memory = reply.payload.find("bad_alloc") != std::string::npos;

@@ -152,6 +152,11 @@ constexpr translation entries[] = {
      "время {0}: отличаются {2}% пикселей ({1}); см. images/diff_{3}.png"},
     // "кадров: 2 из 8": the English says "frames" for any count.
     {"{0} of {1} frames differ from the reference's", "кадров, не совпадающих с эталоном: {0} из {1}"},
+    // What the student's code answered for a frame that cannot be drawn right.
+    {"at time {0}: {1}", "в момент {0}: {1}"},
+    {"time {0}: nothing drawn: {1}", "время {0}: ничего не нарисовано: {1}"},
+    {"choose_poses gave t {0}: t must lie in [0, 1]", "choose_poses вернула t = {0}: t должен лежать в [0, 1]"},
+    {"ease({0}) gave {1}, which is not a number", "ease({0}) вернула {1}, а это не число"},
 };
 
 } // namespace

@@ -14,6 +14,7 @@ namespace {
 constexpr translation entries[] = {
     // core/grade.cpp, core/hidden_checks.cpp: grading one submission
     {"stages.cpp does not compile", "stages.cpp не компилируется"},
+    {"the compiler could not start: {0}", "не удалось запустить компилятор: {0}"},
     {"with other inputs (seed {0})", "на других входных данных (зерно {0})"},
     {"on {0}", "на модели {0}"},
     {"{0} (hidden)", "{0} (скрытая проверка)"},

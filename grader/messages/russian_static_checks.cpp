@@ -20,6 +20,8 @@ constexpr translation entries[] = {
     // checks/context: the poses' names, what the student's code printed.
     {"random pose {0}", "случайная поза {0}"},
     {"it printed: {0}", "ваш код напечатал: {0}"},
+    // checks/context: a check the grader, not the student's code, could not run.
+    {"the grader could not run this check: {0}", "грейдер не смог выполнить эту проверку: {0}"},
 
     // checks/compare: expected and got, the parts of a transform.
     {"expected {0}, got {1}", "ожидалось {0}, получено {1}"},

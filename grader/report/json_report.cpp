@@ -47,6 +47,10 @@ json check_json(const check_result& check) {
     c["points"] = json_points(check.points);
     c["max_points"] = json_points(check.max_points);
     c["verdict"] = to_string(check.outcome);
+    // An error whose cause nobody recorded is the grader's own.
+    c["error_cause"] = check.outcome != verdict::error      ? json()
+                       : check.cause == error_cause::none ? json("grader")
+                                                          : json(to_string(check.cause));
     c["diagnosis"] = text(check.diagnosis);
     c["details"] = text_list(check.details);
     c["notes"] = text_list(check.notes);
@@ -121,6 +125,9 @@ grade_report from_json(const std::string& text) {
         check.outcome = verdict::error;
         for (verdict v : {verdict::pass, verdict::fail, verdict::not_implemented, verdict::error})
             if (word == to_string(v)) check.outcome = v;
+        const std::string cause = c.value("error_cause", json()).is_string() ? c["error_cause"].get<std::string>() : "";
+        for (error_cause e : {error_cause::grader, error_cause::machine, error_cause::submission})
+            if (cause == to_string(e)) check.cause = e;
         check.diagnosis = c.at("diagnosis").get<std::string>();
         check.details = c.at("details").get<std::vector<std::string>>();
         check.notes = c.at("notes").get<std::vector<std::string>>();

@@ -31,7 +31,8 @@ enum class reply_status : std::uint32_t {
     ok = 0,
     exception = 1,    // the student's code threw; text follows
     shader_error = 2, // the student's shader did not compile or link; text follows
-    runner_error = 3, // the runner itself could not do the task (bad model, no context); text follows
+    runner_error = 3, // the runner itself could not do the task (a bad request); text follows
+    machine_error = 4, // the machine cannot give what the task needs (no OpenGL context, the model unreadable)
 };
 
 } // namespace grader

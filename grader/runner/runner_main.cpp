@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
         write_reply(grader::reply_status::shader_error, e.what());
     } catch (const grader::runner_failure& e) {
         write_reply(grader::reply_status::runner_error, e.what());
+    } catch (const grader::machine_failure& e) {
+        write_reply(grader::reply_status::machine_error, e.what());
+    } catch (const grader::wire_error& e) { // the request, read by the runner's own code
+        write_reply(grader::reply_status::runner_error, std::string("bad request: ") + e.what());
     } catch (const std::exception& e) {
         write_reply(grader::reply_status::exception, std::string("exception: ") + e.what());
     } catch (...) {

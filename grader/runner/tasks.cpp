@@ -24,7 +24,7 @@ model load(const task_context& context) {
     try {
         return fw::load_model(context.model_dir);
     } catch (const std::exception& e) {
-        throw runner_failure(e.what());
+        throw machine_failure(e.what());
     }
 }
 
@@ -32,7 +32,7 @@ std::unique_ptr<fw::headless_context> make_context() {
     try {
         return std::make_unique<fw::headless_context>();
     } catch (const std::exception& e) {
-        throw runner_failure(e.what());
+        throw machine_failure(e.what());
     }
 }
 
@@ -158,6 +158,8 @@ std::string ease_samples(wire_reader& in) {
 // End to end: the student's stages 1, 2, 4, 5 and shader together, as the student's program draws
 // at a time; or, for the reference, at poses and a parameter the grader chose (the student's rate
 // and easing, checks/images.cpp). Each frame's reply starts with the poses and parameters used.
+// Where choose_poses gave a pose the model does not have, there is nothing to draw: the frame is
+// left blank (all zero) and the grader names the poses, so the other frames still count.
 std::string frames(const task_context& context, wire_reader& in) {
     const model m = load(context);
     const auto gl = make_context();
@@ -194,6 +196,11 @@ std::string frames(const task_context& context, wire_reader& in) {
             throw runner_failure("unknown kind of frame");
         }
         out.i32(blend.current), out.i32(blend.next), out.f32(blend.t), out.f32(eased);
+        const int poses = static_cast<int>(m.poses.size());
+        if (blend.current < 0 || blend.current >= poses || blend.next < 0 || blend.next >= poses) {
+            out.bytes(std::string(static_cast<std::size_t>(width) * height * 4, '\0'));
+            continue;
+        }
         target.bind();
         renderer->draw(fw::blend_poses(m, blend.current, blend.next, eased), camera, width, height, {});
         const fw::image img = target.read();

@@ -20,8 +20,13 @@ struct task_context {
 struct shader_failure : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
-// The runner cannot do its part (model missing, no GL context, a bad request).
+// The runner cannot do its part (a bad request, its own probe shader refused): the grader's fault.
 struct runner_failure : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+// The machine cannot give what the task needs (no GL context, the model unreadable), although the
+// grader checked the model before grading: the machine's fault.
+struct machine_failure : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 

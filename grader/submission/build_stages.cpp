@@ -218,6 +218,7 @@ stages_build build_stages(const fs::path& stages_cpp, const build_recipe& recipe
     if (compiled.timed_out)
         result.log +=
             "\n" + tr("the compiler was stopped after {0} s", {std::to_string(limits.wall_seconds)});
+    result.compiler_started = compiled.started;
     result.ok = compiled.started && compiled.exit_code == 0 && !compiled.timed_out;
     if (result.ok) {
         if (const std::string file = foreign_include(scratch, recipe, precompiled); !file.empty()) {

@@ -29,6 +29,7 @@ build_recipe load_recipe(const std::filesystem::path& file);
 
 struct stages_build {
     bool ok = false;
+    bool compiler_started = true;      // false: the machine's fault, not the source's
     std::string log;                   // the compiler's messages (capped), with the student's file name
     std::filesystem::path library_dir; // holds libstages.so when ok
     bool cached = false;

@@ -33,6 +33,7 @@ add_executable(student_runner
   runner/runner_main.cpp
   runner/tasks.cpp
   runner/bone_uniforms.cpp
+  runner/uniform_calls.cpp
   runner/wire.cpp
 )
 target_include_directories(student_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

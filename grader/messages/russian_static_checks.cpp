@@ -96,14 +96,37 @@ constexpr translation entries[] = {
      "location сдвинуты на один: элемент i массива должен хранить location для \"{0}[i]\", а не для [i + 1]"},
     {"no location for any {0}[i]: the name must be exactly \"{0}[0]\", \"{0}[1]\", ...",
      "не найден location ни для одного {0}[i]: имя должно быть ровно \"{0}[0]\", \"{0}[1]\", ..."},
-    {"{0}[{1}] not looked up: look up all {2} elements, the shader's arrays have {2}",
-     "не найдены location для {0}[{1}]: найдите location всех {2} элементов, в массивах шейдера их {2}"},
-    {"{0}[{1}] not looked up ({0}[{2}] are): look up all {3} elements, the shader's arrays have {3}",
-     "не найдены location для {0}[{1}] (для {0}[{2}] найдены): найдите location всех {3} элементов, в "
-     "массивах шейдера их {3}"},
+    {"{0} not looked up: look up all {1} elements of each array",
+     "не найдены location для {0}: найдите location всех {1} элементов каждого массива"},
+    {"{0} not looked up ({1} are): look up all {2} elements of each array",
+     "не найдены location для {0} (для {1} найдены): найдите location всех {2} элементов каждого массива"},
+    {"{0} and {1}", "{0} и {1}"},
+    // What the names looked up tell ({0}: the names in quotes).
+    {"looked up {0} without an index, which is the location of element 0 alone: element i is named "
+     "\"{1}[\" + std::to_string(i) + \"]\"",
+     "location запрошен по имени {0} без индекса, а это location одного лишь элемента 0: элемент i "
+     "называется \"{1}[\" + std::to_string(i) + \"]\""},
+    {"looked up {0} for every element: element i is named \"{1}[\" + std::to_string(i) + \"]\"",
+     "для каждого элемента запрошен location по имени {0}: элемент i называется \"{1}[\" + "
+     "std::to_string(i) + \"]\""},
+    {"looked up {0}: the brackets around the index are missing, as in \"{1}[0]\"",
+     "location запрошен по имени {0}: у индекса нет квадратных скобок, нужно как в \"{1}[0]\""},
+    {"looked up {0}: the index goes into the name as a number, \"{1}[\" + std::to_string(i) + \"]\"",
+     "location запрошен по имени {0}: в имя подставляется сам номер, \"{1}[\" + std::to_string(i) + \"]\""},
+    {"looked up {0}, which the shader does not have: the name must be exactly \"{1}[0]\", \"{1}[1]\", ...",
+     "location запрошен по имени {0}, которого в шейдере нет: имя должно быть ровно \"{1}[0]\", \"{1}[1]\", "
+     "..."},
     {"wrong location for {0}[{1}]", "неверный location для {0}[{1}]"},
+    {"your skinning.vert declares {0} with {1}: the slides ask for {2} elements each, as many as a model may "
+     "have bones",
+     "ваш skinning.vert объявляет {0} размером {1}: по заданию в каждом массиве {2} элемента, столько "
+     "костей может быть у модели"},
+    {"{0} element|{0} elements", "{0} элемент|{0} элемента|{0} элементов"},
 
     // Stage 2: the values.
+    {"OpenGL refused {0} on {1}[{2}] ({3}), so nothing was set: {1} is a {4}, set it with {5}",
+     "OpenGL отверг вызов {0} для {1}[{2}] ({3}), и ничего не записано: {1} имеет тип {4}, задавайте его "
+     "через {5}"},
     {"nothing uploaded: call glUniform4f/3f/1f with the locations found",
      "ничего не загружено: вызывайте glUniform4f/3f/1f с найденными location"},
     {"bone {0} not uploaded: upload every bone of bone_poses, from 0 to bone_poses.size() - 1",

@@ -8,11 +8,13 @@
 #include "gl/vertex_capture.hpp"
 #include "model/load_model.hpp"
 #include "runner/bone_uniforms.hpp"
+#include "runner/uniform_calls.hpp"
 #include "runner/wire.hpp"
 #include "stages.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <array>
 #include <memory>
 
 namespace grader {
@@ -52,8 +54,53 @@ std::string compose(const task_context& context, wire_reader& in) {
     return out.data();
 }
 
+// The student's vertex shader linked with the course's fragment shader, as the program draws it
+// (its outputs must match what the fragment shader reads). Throws shader_failure.
+GLuint link_student_shader(const task_context& context) {
+    try {
+        const std::string source = fw::read_text_file(context.vertex_shader);
+        const std::string name = context.vertex_shader.filename().string();
+        const std::filesystem::path fragment = context.source_dir / "shaders/shading.frag";
+        return fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name),
+                                 fw::compile_shader(GL_FRAGMENT_SHADER, fw::read_text_file(fragment),
+                                                    fragment.filename().string())},
+                                name, fw::capture_varyings);
+    } catch (const std::exception& e) {
+        throw shader_failure(e.what());
+    }
+}
+
+// How many elements the student's own shader gives each bone array (the slides ask for 64): 0 for
+// an array it does not have or does not use, -1 for all three when it does not compile (stage 3
+// says why).
+std::array<GLint, 3> declared_sizes(const task_context& context) {
+    std::array<GLint, 3> sizes{0, 0, 0};
+    GLuint program = 0;
+    try {
+        program = link_student_shader(context);
+    } catch (const shader_failure&) {
+        return {-1, -1, -1};
+    }
+    GLint active = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &active);
+    const char* arrays[3] = {"bone_rotation", "bone_translation", "bone_scale"};
+    for (GLint k = 0; k < active; ++k) {
+        char name[128] = "";
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, static_cast<GLuint>(k), sizeof name, &length, &size, &type, name);
+        const std::string found(name, static_cast<std::size_t>(length));
+        for (int a = 0; a < 3; ++a)
+            if (found == arrays[a] || found == std::string(arrays[a]) + "[0]") sizes[a] = size;
+    }
+    glDeleteProgram(program);
+    return sizes;
+}
+
 // Stage 2: the student looks up the locations in the grader's probe program and uploads known
-// transforms; the grader reads the uniforms back through its own locations.
+// transforms, watched (runner/uniform_calls.hpp); the grader reads the uniforms back through its
+// own locations. Then the sizes of the arrays in the student's own shader.
 std::string uniforms(const task_context& context, wire_reader& in) {
     const auto gl = make_context();
     const std::vector<bone_pose> poses = in.poses(max_bones);
@@ -69,8 +116,11 @@ std::string uniforms(const task_context& context, wire_reader& in) {
     const bone_uniform_locations truth = grader_bone_uniforms(program);
     fill_bone_uniforms(truth, sentinel_pose(), max_bones); // what is not uploaded stays recognisable
 
-    const bone_uniform_locations student = find_bone_uniforms(program);
-    upload_bone_uniforms(student, poses);
+    bone_uniform_locations student;
+    const uniform_calls calls = watch_uniform_calls([&] {
+        student = find_bone_uniforms(program);
+        upload_bone_uniforms(student, poses);
+    });
 
     fw::byte_writer out;
     for (const auto* table : {&student.rotation, &student.translation, &student.scale})
@@ -78,6 +128,8 @@ std::string uniforms(const task_context& context, wire_reader& in) {
     for (const auto* table : {&truth.rotation, &truth.translation, &truth.scale})
         for (GLint location : *table) out.i32(location);
     for (int i = 0; i < max_bones; ++i) put_bone_pose(out, read_bone_uniform(program, truth, i));
+    put_uniform_calls(out, calls);
+    for (GLint size : declared_sizes(context)) out.i32(size);
     return out.data();
 }
 
@@ -89,20 +141,7 @@ std::string skinning(const task_context& context, wire_reader& in) {
     glm::mat4 model_matrix;
     for (int i = 0; i < 16; ++i) glm::value_ptr(model_matrix)[i] = in.f32();
 
-    GLuint program = 0;
-    try {
-        const std::string source = fw::read_text_file(context.vertex_shader);
-        const std::string name = context.vertex_shader.filename().string();
-        // Linked with the course's fragment shader, as the program draws it: its outputs must
-        // match what the fragment shader reads.
-        const std::filesystem::path fragment = context.source_dir / "shaders/shading.frag";
-        program = fw::link_program({fw::compile_shader(GL_VERTEX_SHADER, source, name),
-                                    fw::compile_shader(GL_FRAGMENT_SHADER, fw::read_text_file(fragment),
-                                                       fragment.filename().string())},
-                                   name, fw::capture_varyings);
-    } catch (const std::exception& e) {
-        throw shader_failure(e.what());
-    }
+    const GLuint program = link_student_shader(context);
     const fw::gpu_mesh mesh(m.skin);
     glUseProgram(program);
     const glm::mat4 identity(1.f);

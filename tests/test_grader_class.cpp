@@ -221,7 +221,7 @@ TEST(ClassGrading, InParallelHostileSubmissionsChangeNobodyElsesResult) {
         EXPECT_EQ(report["points"], 100) << student;
     }
     const auto endless = nlohmann::json::parse(read_file(dir / "out-2/endless/report.json"));
-    EXPECT_EQ(endless["checks"][0]["verdict"], "error");
+    EXPECT_EQ(endless["checks"][0]["verdict"], "fail"); // the student's loop: failed, not the grader's error
     EXPECT_EQ(read_file(dir / "out-1/class.csv"), read_file(dir / "out-2/class.csv"));
     if (!HasFailure()) fs::remove_all(dir);
 }

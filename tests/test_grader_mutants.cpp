@@ -27,7 +27,8 @@ const fs::path source_dir = SKINNING_SOURCE_DIR;
 
 using test_support::read_file;
 
-// One mutant per kind of crash and stage function: the crash put first in the function.
+// One mutant per kind of crash and stage function: the crash put first in the function. The images
+// check runs every stage function, so it fails with the same diagnosis.
 json crash_mutants(const json& all) {
     json result = json::array();
     for (const json& crash : all["crashes"])
@@ -44,8 +45,8 @@ json crash_mutants(const json& all) {
                              {"to", crash["code"].get<std::string>() + anchor.get<std::string>()}});
             result.push_back({{"name", kind + "_in_" + stage},
                               {"stage", stage},
-                              {"verdict", "error"},
                               {"diagnosis", crash["diagnosis"]},
+                              {"images", {{"diagnosis", crash["diagnosis"]}}},
                               {"crashes_as", kind},
                               {"edits", edits}});
         }
@@ -260,6 +261,17 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
     const std::vector<std::string> failing = c.contains("stages")
                                                  ? c["stages"].get<std::vector<std::string>>()
                                                  : std::vector<std::string>{c["stage"]};
+    // A student's mistake, whatever it does, is a failed check: "error" is the grader's or the machine's.
+    for (const json& result : g.report["checks"]) {
+        EXPECT_NE(result["verdict"], "error") << result["id"] << " of " << name << ": " << result["diagnosis"];
+    }
+    if (c.contains("images") && model.empty()) {
+        const json& result = check(g.report, "images");
+        EXPECT_EQ(result["verdict"], c["images"].value("verdict", "fail")) << g.output;
+        EXPECT_NE(result["diagnosis"].get<std::string>().find(c["images"]["diagnosis"].get<std::string>()),
+                  std::string::npos)
+            << "images diagnosis: " << result["diagnosis"] << "\nexpected it to mention: " << c["images"]["diagnosis"];
+    }
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);
         if (std::find(failing.begin(), failing.end(), id) != failing.end()) {
@@ -400,6 +412,9 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     }
     const graded g = grade(folder, dir);
     if (!public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
+    for (const json& result : g.report["checks"]) {
+        EXPECT_NE(result["verdict"], "error") << result["id"] << ": " << result["diagnosis"];
+    }
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);
         if (c.value("stage", "") == id) {

@@ -205,8 +205,8 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     std::vector<std::string> check_keys;
     for (const auto& [key, value] : c.items()) check_keys.push_back(key);
     EXPECT_THAT(check_keys,
-                ElementsAre("id", "title", "points", "max_points", "verdict", "diagnosis", "details", "notes",
-                            "visibility", "worst", "frames", "strip", "curve"));
+                ElementsAre("id", "title", "points", "max_points", "verdict", "error_cause", "diagnosis",
+                            "details", "notes", "visibility", "worst", "frames", "strip", "curve"));
     EXPECT_EQ(c["visibility"], "public");
     EXPECT_EQ(c["id"], "stage2");
     EXPECT_EQ(c["title"], "Stage 2. Uniforms");
@@ -218,9 +218,23 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     EXPECT_EQ(c["details"][1], "got \x01 and " + fffd + " bytes") << "only the bad byte is replaced";
     EXPECT_EQ(j["checks"][2]["verdict"], "not implemented");
     EXPECT_EQ(j["checks"][3]["verdict"], "error");
+    EXPECT_EQ(j["checks"][3]["error_cause"], "grader") << "an error whose cause nobody recorded";
+    EXPECT_TRUE(c["error_cause"].is_null()) << "only an error has a cause";
     EXPECT_EQ(j["checks"][0]["details"], nlohmann::json::array());
     EXPECT_EQ(j["checks"][0]["notes"], nlohmann::json::array({"composition: as on the slides"}));
     EXPECT_EQ(c["notes"], nlohmann::json::array());
+}
+
+// An error says whose fault it was, and a class run that keeps an earlier report reads it back.
+TEST(JsonReport, AnErrorKeepsItsCauseThroughAReadBack) {
+    grade_report r = sample_report();
+    r.checks[3].cause = grader::error_cause::machine;
+    const auto j = nlohmann::json::parse(grader::to_json(r));
+    EXPECT_EQ(j["checks"][3]["error_cause"], "machine");
+    const grade_report back = grader::from_json(grader::to_json(r));
+    ASSERT_EQ(back.checks.size(), r.checks.size());
+    EXPECT_EQ(back.checks[3].cause, grader::error_cause::machine);
+    EXPECT_EQ(back.checks[1].cause, grader::error_cause::none);
 }
 
 // A note is information for every verdict: a pass shows it too, in each report for people.

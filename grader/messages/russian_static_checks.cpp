@@ -127,6 +127,12 @@ constexpr translation entries[] = {
     {"OpenGL refused {0} on {1}[{2}] ({3}), so nothing was set: {1} is a {4}, set it with {5}",
      "OpenGL отверг вызов {0} для {1}[{2}] ({3}), и ничего не записано: {1} имеет тип {4}, задавайте его "
      "через {5}"},
+    {"{0} was set in one call from the bone_poses array itself: a bone_pose holds 8 floats (rotation, scale, "
+     "translation), so element i gets pieces of other bones; gather the values into an array of {1} first, "
+     "or set each element with {2}",
+     "{0} задан одним вызовом прямо из массива bone_poses, но в bone_pose 8 чисел (поворот, масштаб, сдвиг), "
+     "и элементу i достаются части других костей: сначала соберите значения в отдельный массив {1} или "
+     "задавайте каждый элемент через {2}"},
     {"nothing uploaded: call glUniform4f/3f/1f with the locations found",
      "ничего не загружено: вызывайте glUniform4f/3f/1f с найденными location"},
     {"bone {0} not uploaded: upload every bone of bone_poses, from 0 to bone_poses.size() - 1",

@@ -263,14 +263,16 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
                                                  : std::vector<std::string>{c["stage"]};
     // A student's mistake, whatever it does, is a failed check: "error" is the grader's or the machine's.
     for (const json& result : g.report["checks"]) {
-        EXPECT_NE(result["verdict"], "error") << result["id"] << " of " << name << ": " << result["diagnosis"];
+        EXPECT_NE(result["verdict"], "error")
+            << result["id"] << " of " << name << ": " << result["diagnosis"];
     }
     if (c.contains("images") && model.empty()) {
         const json& result = check(g.report, "images");
         EXPECT_EQ(result["verdict"], c["images"].value("verdict", "fail")) << g.output;
         EXPECT_NE(result["diagnosis"].get<std::string>().find(c["images"]["diagnosis"].get<std::string>()),
                   std::string::npos)
-            << "images diagnosis: " << result["diagnosis"] << "\nexpected it to mention: " << c["images"]["diagnosis"];
+            << "images diagnosis: " << result["diagnosis"]
+            << "\nexpected it to mention: " << c["images"]["diagnosis"];
     }
     for (const std::string& id : stage_ids) {
         const json& result = check(g.report, id);

@@ -98,7 +98,8 @@ std::string answer_problem(const drawn_frame& f, int pose_count) {
                        std::to_string(b.next)});
     if (!std::isfinite(b.t) || b.t < 0 || b.t > 1)
         return tr("choose_poses gave t {0}: t must lie in [0, 1]", {number(b.t)});
-    if (!std::isfinite(f.eased)) return tr("ease({0}) gave {1}, which is not a number", {number(b.t), number(f.eased)});
+    if (!std::isfinite(f.eased))
+        return tr("ease({0}) gave {1}, which is not a number", {number(b.t), number(f.eased)});
     return "";
 }
 

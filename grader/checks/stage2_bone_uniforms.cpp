@@ -88,8 +88,7 @@ const char* array_types[3] = {"vec4", "vec3", "float"};
 const char* array_setters[3] = {"glUniform4f", "glUniform3f", "glUniform1f"};
 
 // "bone_rotation, bone_translation and bone_scale": the arrays that `pick` holds for.
-template <class Pick>
-std::vector<int> arrays_where(Pick pick) {
+template <class Pick> std::vector<int> arrays_where(Pick pick) {
     std::vector<int> picked;
     for (int a = 0; a < 3; ++a)
         if (pick(a)) picked.push_back(a);
@@ -97,7 +96,8 @@ std::vector<int> arrays_where(Pick pick) {
 }
 std::string array_list(const std::vector<int>& arrays) {
     std::string text;
-    for (std::size_t k = 0; k + 1 < arrays.size(); ++k) text += (k == 0 ? "" : ", ") + std::string(array_names[arrays[k]]);
+    for (std::size_t k = 0; k + 1 < arrays.size(); ++k)
+        text += (k == 0 ? "" : ", ") + std::string(array_names[arrays[k]]);
     const std::string last = arrays.empty() ? "" : array_names[arrays.back()];
     return text.empty() ? last : tr("{0} and {1}", {text, last});
 }
@@ -163,7 +163,8 @@ int array_of(const std::string& name) {
     int best = -1;
     std::size_t best_distance = 4; // "bone_rot" is not meant for bone_rotation
     for (int a = 0; a < 3; ++a)
-        if (const std::size_t d = distance(stem, array_names[a]); d < best_distance) best = a, best_distance = d;
+        if (const std::size_t d = distance(stem, array_names[a]); d < best_distance)
+            best = a, best_distance = d;
     return best;
 }
 
@@ -180,14 +181,16 @@ struct name_mistake {
 };
 
 name_mistake name_mistake_of(const uniform_reply& r, const upload_state& state, int a) {
-    if (std::count(state.location[a].begin(), state.location[a].end(), element::right) == max_bones) return {};
+    if (std::count(state.location[a].begin(), state.location[a].end(), element::right) == max_bones)
+        return {};
     const std::string array = array_names[a];
     std::vector<const asked_name*> mine;
     for (const asked_name& n : r.names)
         if (array_of(n.name) == a) mine.push_back(&n);
     for (const asked_name* n : mine)
         if (n->name == array) return {naming::no_index, n->name};
-    if (mine.size() == 1 && mine[0]->times > 1 && mine[0]->location >= 0) return {naming::one_index_for_all, mine[0]->name};
+    if (mine.size() == 1 && mine[0]->times > 1 && mine[0]->location >= 0)
+        return {naming::one_index_for_all, mine[0]->name};
     for (const asked_name* n : mine) {
         if (n->location != -1) continue;
         const std::string rest = n->name.rfind(array, 0) == 0 ? n->name.substr(array.size()) : "";
@@ -195,8 +198,10 @@ name_mistake name_mistake_of(const uniform_reply& r, const upload_state& state, 
         if (rest.size() > 2 && rest.front() == '[' && rest.back() == ']' &&
             !digits(rest.substr(1, rest.size() - 2)))
             return {naming::index_not_a_number, n->name};
+        // Any other name the program lacks, but for an element past the 64th (looked up to see).
         const std::string index = rest.size() > 2 ? rest.substr(1, rest.size() - 2) : "";
-        if (rest.front() != '[' || !digits(index) || std::stoul(index.substr(0, 6)) < max_bones)
+        if (rest.empty() || rest.front() != '[' || rest.back() != ']' || !digits(index) ||
+            std::stoul(index.substr(0, 6)) < max_bones)
             return {naming::unknown, n->name};
     }
     return {};
@@ -217,9 +222,10 @@ std::string name_diagnosis(const std::array<name_mistake, 3>& mistakes) {
         const std::string first = array_names[arrays[0]];
         switch (kind) {
         case naming::no_index:
-            add(text, tr("looked up {0} without an index, which is the location of element 0 alone: element i "
-                         "is named \"{1}[\" + std::to_string(i) + \"]\"",
-                         {names, first}));
+            add(text,
+                tr("looked up {0} without an index, which is the location of element 0 alone: element i "
+                   "is named \"{1}[\" + std::to_string(i) + \"]\"",
+                   {names, first}));
             break;
         case naming::one_index_for_all:
             add(text, tr("looked up {0} for every element: element i is named \"{1}[\" + std::to_string(i) + "
@@ -236,9 +242,10 @@ std::string name_diagnosis(const std::array<name_mistake, 3>& mistakes) {
                          {names, first}));
             break;
         default:
-            add(text, tr("looked up {0}, which the shader does not have: the name must be exactly \"{1}[0]\", "
-                         "\"{1}[1]\", ...",
-                         {names, first}));
+            add(text,
+                tr("looked up {0}, which the shader does not have: the name must be exactly \"{1}[0]\", "
+                   "\"{1}[1]\", ...",
+                   {names, first}));
         }
     }
     return text;
@@ -325,9 +332,10 @@ std::string refusal(const uniform_reply& r, int a) {
     for (const refused_call& c : r.refused)
         for (int i = 0; i < max_bones; ++i)
             if (c.location == r.truth[a][i])
-                return tr("OpenGL refused {0} on {1}[{2}] ({3}), so nothing was set: {1} is a {4}, set it with {5}",
-                          {c.function, array_names[a], std::to_string(i), gl_error_name(c.error), array_types[a],
-                           array_setters[a]});
+                return tr(
+                    "OpenGL refused {0} on {1}[{2}] ({3}), so nothing was set: {1} is a {4}, set it with {5}",
+                    {c.function, array_names[a], std::to_string(i), gl_error_name(c.error), array_types[a],
+                     array_setters[a]});
     return "";
 }
 
@@ -428,15 +436,17 @@ std::string value_diagnosis(const uniform_reply& r, const std::vector<bone_pose>
         for (int start = 0; start < 8 && !one_call; ++start)
             one_call = every_wrong(a, [&](int i) {
                 for (int k = 0; k < components; ++k)
-                    if (!near(component(a, i, k), flat(static_cast<std::size_t>(start + components * i + k)), tol))
+                    if (!near(component(a, i, k), flat(static_cast<std::size_t>(start + components * i + k)),
+                              tol))
                         return false;
                 return true;
             });
         if (one_call) {
-            add(text, tr("{0} was set in one call from the bone_poses array itself: a bone_pose holds 8 floats "
-                         "(rotation, scale, translation), so element i gets pieces of other bones; gather the "
-                         "values into an array of {1} first, or set each element with {2}",
-                         {array_names[a], array_types[a], array_setters[a]}));
+            add(text,
+                tr("{0} was set in one call from the bone_poses array itself: a bone_pose holds 8 floats "
+                   "(rotation, scale, translation), so element i gets pieces of other bones; gather the "
+                   "values into an array of {1} first, or set each element with {2}",
+                   {array_names[a], array_types[a], array_setters[a]}));
             (a == 0 ? rotation_wrong : a == 1 ? translation_wrong : scale_wrong) = false;
         }
     }
@@ -538,10 +548,11 @@ check_result check_stage2(const grading_context& context) {
         if (std::find(sizes_said.begin(), sizes_said.end(), r.declared[a]) != sizes_said.end()) continue;
         sizes_said.push_back(r.declared[a]);
         const std::vector<int> alike = arrays_where([&](int b) { return r.declared[b] == r.declared[a]; });
-        add(diagnosis, tr("your skinning.vert declares {0} with {1}: the slides ask for {2} elements each, as "
-                          "many as a model may have bones",
-                          {array_list(alike), plural(r.declared[a], "{0} element|{0} elements"),
-                           std::to_string(max_bones)}));
+        add(diagnosis,
+            tr("your skinning.vert declares {0} with {1}: the slides ask for {2} elements each, as "
+               "many as a model may have bones",
+               {array_list(alike), plural(r.declared[a], "{0} element|{0} elements"),
+                std::to_string(max_bones)}));
     }
 
     std::vector<std::string> details;
@@ -576,7 +587,8 @@ check_result check_stage2(const grading_context& context) {
         std::size_t right = state.count(element::right);
         for (int a : other_size) {
             if (r.declared[a] > max_bones) {
-                right -= std::min<std::size_t>(right, 2 * static_cast<std::size_t>(std::min(max_bones, r.declared[a] - max_bones)));
+                right -= std::min<std::size_t>(
+                    right, 2 * static_cast<std::size_t>(std::min(max_bones, r.declared[a] - max_bones)));
                 continue;
             }
             for (int i = r.declared[a]; i < max_bones; ++i)

@@ -155,7 +155,8 @@ constexpr translation entries[] = {
     // What the student's code answered for a frame that cannot be drawn right.
     {"at time {0}: {1}", "в момент {0}: {1}"},
     {"time {0}: nothing drawn: {1}", "время {0}: ничего не нарисовано: {1}"},
-    {"choose_poses gave t {0}: t must lie in [0, 1]", "choose_poses вернула t = {0}: t должен лежать в [0, 1]"},
+    {"choose_poses gave t {0}: t must lie in [0, 1]",
+     "choose_poses вернула t = {0}: t должен лежать в [0, 1]"},
     {"ease({0}) gave {1}, which is not a number", "ease({0}) вернула {1}, а это не число"},
 };
 

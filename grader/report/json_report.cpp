@@ -48,7 +48,7 @@ json check_json(const check_result& check) {
     c["max_points"] = json_points(check.max_points);
     c["verdict"] = to_string(check.outcome);
     // An error whose cause nobody recorded is the grader's own.
-    c["error_cause"] = check.outcome != verdict::error      ? json()
+    c["error_cause"] = check.outcome != verdict::error    ? json()
                        : check.cause == error_cause::none ? json("grader")
                                                           : json(to_string(check.cause));
     c["diagnosis"] = text(check.diagnosis);
@@ -125,7 +125,8 @@ grade_report from_json(const std::string& text) {
         check.outcome = verdict::error;
         for (verdict v : {verdict::pass, verdict::fail, verdict::not_implemented, verdict::error})
             if (word == to_string(v)) check.outcome = v;
-        const std::string cause = c.value("error_cause", json()).is_string() ? c["error_cause"].get<std::string>() : "";
+        const std::string cause =
+            c.value("error_cause", json()).is_string() ? c["error_cause"].get<std::string>() : "";
         for (error_cause e : {error_cause::grader, error_cause::machine, error_cause::submission})
             if (cause == to_string(e)) check.cause = e;
         check.diagnosis = c.at("diagnosis").get<std::string>();

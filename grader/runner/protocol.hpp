@@ -32,7 +32,8 @@ enum class reply_status : std::uint32_t {
     exception = 1,    // the student's code threw; text follows
     shader_error = 2, // the student's shader did not compile or link; text follows
     runner_error = 3, // the runner itself could not do the task (a bad request); text follows
-    machine_error = 4, // the machine cannot give what the task needs (no OpenGL context, the model unreadable)
+    machine_error =
+        4, // the machine cannot give what the task needs (no OpenGL context, the model unreadable)
 };
 
 } // namespace grader

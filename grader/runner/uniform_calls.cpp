@@ -71,7 +71,7 @@ void APIENTRY uniform_matrix4fv(GLint l, GLsizei n, GLboolean transpose, const G
 }
 
 void put_in_place() {
-    real = {glGetUniformLocation, glUniform1f, glUniform1i, glUniform3f, glUniform4f,
+    real = {glGetUniformLocation, glUniform1f,  glUniform1i,  glUniform3f,       glUniform4f,
             glUniform1fv,         glUniform3fv, glUniform4fv, glUniformMatrix4fv};
     fwgl::glGetUniformLocation = get_location;
     fwgl::glUniform1f = uniform1f, fwgl::glUniform1i = uniform1i, fwgl::glUniform3f = uniform3f;
@@ -81,7 +81,8 @@ void put_in_place() {
 
 void put_back() {
     fwgl::glGetUniformLocation = real.get_location;
-    fwgl::glUniform1f = real.uniform1f, fwgl::glUniform1i = real.uniform1i, fwgl::glUniform3f = real.uniform3f;
+    fwgl::glUniform1f = real.uniform1f, fwgl::glUniform1i = real.uniform1i,
+    fwgl::glUniform3f = real.uniform3f;
     fwgl::glUniform4f = real.uniform4f, fwgl::glUniform1fv = real.uniform1fv;
     fwgl::glUniform3fv = real.uniform3fv, fwgl::glUniform4fv = real.uniform4fv;
     fwgl::glUniformMatrix4fv = real.uniform_matrix4fv;

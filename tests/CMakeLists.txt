@@ -73,6 +73,8 @@ skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json PkgConfig::ARC
 skinning_test(test_intake LIBS grader_core PkgConfig::ARCHIVE)
 skinning_test(test_build_stages LIBS grader_core DEFINITIONS GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt")
 skinning_test(test_child_process LIBS grader_core)
+# Whose fault a child's failure is (checks/context.hpp): real runs of the runner.
+skinning_test(test_fault_blame LIBS grader_core DEFINITIONS GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt")
 skinning_test(test_html_report LIBS nlohmann_json::nlohmann_json
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" BUILD_DIR="${CMAKE_BINARY_DIR}"
   SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)

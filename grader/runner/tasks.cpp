@@ -198,7 +198,7 @@ std::string ease_samples(wire_reader& in) {
 // at a time; or, for the reference, at poses and a parameter the grader chose (the student's rate
 // and easing, checks/images.cpp). Each frame's reply starts with the poses and parameters used.
 // Where choose_poses gave a pose the model does not have, there is nothing to draw: the frame is
-// left blank (all zero) and the grader names the poses, so the other frames still count.
+// left black and the grader names the poses, so the other frames still count.
 std::string frames(const task_context& context, wire_reader& in) {
     const model m = load(context);
     const auto gl = make_context();
@@ -237,7 +237,9 @@ std::string frames(const task_context& context, wire_reader& in) {
         out.i32(blend.current), out.i32(blend.next), out.f32(blend.t), out.f32(eased);
         const int poses = static_cast<int>(m.poses.size());
         if (blend.current < 0 || blend.current >= poses || blend.next < 0 || blend.next >= poses) {
-            out.bytes(std::string(static_cast<std::size_t>(width) * height * 4, '\0'));
+            std::string black(static_cast<std::size_t>(width) * height * 4, '\0');
+            for (std::size_t alpha = 3; alpha < black.size(); alpha += 4) black[alpha] = '\xff';
+            out.bytes(black);
             continue;
         }
         target.bind();

@@ -241,11 +241,12 @@ std::string name_diagnosis(const std::array<name_mistake, 3>& mistakes) {
                          "std::to_string(i) + \"]\"",
                          {names, first}));
             break;
-        default:
-            add(text,
-                tr("looked up {0}, which the shader does not have: the name must be exactly \"{1}[0]\", "
-                   "\"{1}[1]\", ...",
-                   {names, first}));
+        default: // each misspelling for its own array
+            for (int a : arrays)
+                add(text,
+                    tr("no location for any {0}[i]: looked up \"{1}\", which the shader does not have; the "
+                       "name must be exactly \"{0}[0]\", \"{0}[1]\", ...",
+                       {array_names[a], mistakes[a].example}));
         }
     }
     return text;

@@ -113,9 +113,11 @@ constexpr translation entries[] = {
      "location запрошен по имени {0}: у индекса нет квадратных скобок, нужно как в \"{1}[0]\""},
     {"looked up {0}: the index goes into the name as a number, \"{1}[\" + std::to_string(i) + \"]\"",
      "location запрошен по имени {0}: в имя подставляется сам номер, \"{1}[\" + std::to_string(i) + \"]\""},
-    {"looked up {0}, which the shader does not have: the name must be exactly \"{1}[0]\", \"{1}[1]\", ...",
-     "location запрошен по имени {0}, которого в шейдере нет: имя должно быть ровно \"{1}[0]\", \"{1}[1]\", "
-     "..."},
+    {"no location for any {0}[i]: looked up \"{1}\", which the shader does not have; the name must be "
+     "exactly "
+     "\"{0}[0]\", \"{0}[1]\", ...",
+     "не найден location ни для одного {0}[i]: запрошено имя \"{1}\", которого в шейдере нет; имя должно "
+     "быть ровно \"{0}[0]\", \"{0}[1]\", ..."},
     {"wrong location for {0}[{1}]", "неверный location для {0}[{1}]"},
     {"your skinning.vert declares {0} with {1}: the slides ask for {2} elements each, as many as a model may "
      "have bones",

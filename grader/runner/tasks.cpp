@@ -8,11 +8,13 @@
 #include "gl/vertex_capture.hpp"
 #include "model/load_model.hpp"
 #include "runner/bone_uniforms.hpp"
+#include "runner/uniform_calls.hpp"
 #include "runner/wire.hpp"
 #include "stages.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <array>
 #include <memory>
 
 namespace grader {
@@ -24,7 +26,7 @@ model load(const task_context& context) {
     try {
         return fw::load_model(context.model_dir);
     } catch (const std::exception& e) {
-        throw runner_failure(e.what());
+        throw machine_failure(e.what());
     }
 }
 
@@ -32,7 +34,7 @@ std::unique_ptr<fw::headless_context> make_context() {
     try {
         return std::make_unique<fw::headless_context>();
     } catch (const std::exception& e) {
-        throw runner_failure(e.what());
+        throw machine_failure(e.what());
     }
 }
 
@@ -52,8 +54,70 @@ std::string compose(const task_context& context, wire_reader& in) {
     return out.data();
 }
 
+// The student's vertex shader linked with the course's fragment shader, as the program draws it
+// (its outputs must match what the fragment shader reads). Throws shader_failure.
+struct student_program {
+    GLuint program = 0;
+    bool drawn = true; // whether the shader writes gl_Position: transform feedback cannot capture it otherwise
+};
+
+student_program link_student_shader(const task_context& context) {
+    try {
+        const std::string source = fw::read_text_file(context.vertex_shader);
+        const std::string name = context.vertex_shader.filename().string();
+        // Linked with the course's fragment shader, as the program draws it: its outputs must
+        // match what the fragment shader reads.
+        const std::filesystem::path fragment = context.source_dir / "shaders/shading.frag";
+        const std::string fragment_source = fw::read_text_file(fragment);
+        const auto linked = [&](const std::vector<const char*>& varyings) {
+            return fw::link_program(
+                {fw::compile_shader(GL_VERTEX_SHADER, source, name),
+                 fw::compile_shader(GL_FRAGMENT_SHADER, fragment_source, fragment.filename().string())},
+                name, varyings);
+        };
+        try {
+            return {linked(fw::capture_varyings), true};
+        } catch (const fw::shader_error&) {
+            // Where the shader links without gl_Position, that is its only fault here: the grader
+            // says so, and judges the rest. Otherwise this link's errors are the shader's own.
+            return {linked(fw::capture_varyings_without_clip), false};
+        }
+    } catch (const std::exception& e) {
+        throw shader_failure(e.what());
+    }
+}
+
+// How many elements the student's own shader gives each bone array (the slides ask for 64): 0 for
+// an array it does not have or does not use, -1 for all three when it does not compile (stage 3
+// says why).
+std::array<GLint, 3> declared_sizes(const task_context& context) {
+    std::array<GLint, 3> sizes{0, 0, 0};
+    GLuint program = 0;
+    try {
+        program = link_student_shader(context).program;
+    } catch (const shader_failure&) {
+        return {-1, -1, -1};
+    }
+    GLint active = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &active);
+    const char* arrays[3] = {"bone_rotation", "bone_translation", "bone_scale"};
+    for (GLint k = 0; k < active; ++k) {
+        char name[128] = "";
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, static_cast<GLuint>(k), sizeof name, &length, &size, &type, name);
+        const std::string found(name, static_cast<std::size_t>(length));
+        for (int a = 0; a < 3; ++a)
+            if (found == arrays[a] || found == std::string(arrays[a]) + "[0]") sizes[a] = size;
+    }
+    glDeleteProgram(program);
+    return sizes;
+}
+
 // Stage 2: the student looks up the locations in the grader's probe program and uploads known
-// transforms; the grader reads the uniforms back through its own locations.
+// transforms, watched (runner/uniform_calls.hpp); the grader reads the uniforms back through its
+// own locations. Then the sizes of the arrays in the student's own shader.
 std::string uniforms(const task_context& context, wire_reader& in) {
     const auto gl = make_context();
     const std::vector<bone_pose> poses = in.poses(max_bones);
@@ -69,8 +133,11 @@ std::string uniforms(const task_context& context, wire_reader& in) {
     const bone_uniform_locations truth = grader_bone_uniforms(program);
     fill_bone_uniforms(truth, sentinel_pose(), max_bones); // what is not uploaded stays recognisable
 
-    const bone_uniform_locations student = find_bone_uniforms(program);
-    upload_bone_uniforms(student, poses);
+    bone_uniform_locations student;
+    const uniform_calls calls = watch_uniform_calls([&] {
+        student = find_bone_uniforms(program);
+        upload_bone_uniforms(student, poses);
+    });
 
     fw::byte_writer out;
     for (const auto* table : {&student.rotation, &student.translation, &student.scale})
@@ -78,6 +145,8 @@ std::string uniforms(const task_context& context, wire_reader& in) {
     for (const auto* table : {&truth.rotation, &truth.translation, &truth.scale})
         for (GLint location : *table) out.i32(location);
     for (int i = 0; i < max_bones; ++i) put_bone_pose(out, read_bone_uniform(program, truth, i));
+    put_uniform_calls(out, calls);
+    for (GLint size : declared_sizes(context)) out.i32(size);
     return out.data();
 }
 
@@ -90,33 +159,7 @@ std::string skinning(const task_context& context, wire_reader& in) {
     const auto gl = make_context();
     const glm::mat4 model_matrix = in.mat4(), view = in.mat4(), projection = in.mat4();
 
-    GLuint program = 0;
-    bool drawn =
-        true; // whether the shader writes gl_Position: transform feedback cannot capture it otherwise
-    try {
-        const std::string source = fw::read_text_file(context.vertex_shader);
-        const std::string name = context.vertex_shader.filename().string();
-        // Linked with the course's fragment shader, as the program draws it: its outputs must
-        // match what the fragment shader reads.
-        const std::filesystem::path fragment = context.source_dir / "shaders/shading.frag";
-        const std::string fragment_source = fw::read_text_file(fragment);
-        const auto linked = [&](const std::vector<const char*>& varyings) {
-            return fw::link_program(
-                {fw::compile_shader(GL_VERTEX_SHADER, source, name),
-                 fw::compile_shader(GL_FRAGMENT_SHADER, fragment_source, fragment.filename().string())},
-                name, varyings);
-        };
-        try {
-            program = linked(fw::capture_varyings);
-        } catch (const fw::shader_error&) {
-            // Where the shader links without gl_Position, that is its only fault here: the grader
-            // says so, and judges the rest. Otherwise this link's errors are the shader's own.
-            program = linked(fw::capture_varyings_without_clip);
-            drawn = false;
-        }
-    } catch (const std::exception& e) {
-        throw shader_failure(e.what());
-    }
+    const auto [program, drawn] = link_student_shader(context);
     const fw::gpu_mesh mesh(m.skin);
     glUseProgram(program);
     glUniformMatrix4fv(glGetUniformLocation(program, "model"), 1, GL_FALSE, glm::value_ptr(model_matrix));
@@ -172,6 +215,8 @@ std::string ease_samples(wire_reader& in) {
 // End to end: the student's stages 1, 2, 4, 5 and shader together, as the student's program draws
 // at a time; or, for the reference, at poses and a parameter the grader chose (the student's rate
 // and easing, checks/images.cpp). Each frame's reply starts with the poses and parameters used.
+// Where choose_poses gave a pose the model does not have, there is nothing to draw: the frame is
+// left black and the grader names the poses, so the other frames still count.
 std::string frames(const task_context& context, wire_reader& in) {
     const model m = load(context);
     const auto gl = make_context();
@@ -208,6 +253,13 @@ std::string frames(const task_context& context, wire_reader& in) {
             throw runner_failure("unknown kind of frame");
         }
         out.i32(blend.current), out.i32(blend.next), out.f32(blend.t), out.f32(eased);
+        const int poses = static_cast<int>(m.poses.size());
+        if (blend.current < 0 || blend.current >= poses || blend.next < 0 || blend.next >= poses) {
+            std::string black(static_cast<std::size_t>(width) * height * 4, '\0');
+            for (std::size_t alpha = 3; alpha < black.size(); alpha += 4) black[alpha] = '\xff';
+            out.bytes(black);
+            continue;
+        }
         target.bind();
         renderer->draw(fw::blend_poses(m, blend.current, blend.next, eased), camera, width, height, {});
         const fw::image img = target.read();

@@ -264,7 +264,7 @@ TEST(ClassGrading, NamesInAnyScriptAndEncodingComeOutTheSameInEveryLocale) {
           "\"Participant 12347\",\"王小明\",0,100,\"", "\"Participant 12348\",\"Émilie 😀\",0,100,\"",
           "\"Participant 12349\",\"Пётр Сидоров\",0,100,\""})
         EXPECT_NE(worksheet.find(row), std::string::npos) << row << "\n" << worksheet;
-    // The class page: each name as it is, linked to the student's folder of reports, whose page names
+    // The class page: each name as it is, linked to the student's folder of reports (key), whose page names
     // the submission's folder in the download.
     const std::string index = read_file(moodle_out / "index.html");
     for (const std::string key :
@@ -275,7 +275,8 @@ TEST(ClassGrading, NamesInAnyScriptAndEncodingComeOutTheSameInEveryLocale) {
             std::snprintf(hex, sizeof hex, "%%%02X", c);
             link += std::isalnum(c) || c == '_' ? std::string(1, static_cast<char>(c)) : std::string(hex);
         }
-        EXPECT_NE(index.find("<a href=\"" + link + "/report.html\">" + key + "</a>"), std::string::npos)
+        const std::string name = key.substr(0, key.rfind('_')); // the page shows the id apart
+        EXPECT_NE(index.find("<a href=\"" + link + "/report.html\">" + name + "</a>"), std::string::npos)
             << key << "\n"
             << index;
         EXPECT_TRUE(fs::exists(moodle_out / key / "report.html")) << key;

@@ -122,6 +122,7 @@ add_library(grader_core STATIC
   intake/gather.cpp
   runner/wire.cpp
   sandbox/child_process.cpp
+  sandbox/process_tree.cpp
   sandbox/sandbox.cpp
   submission/build_stages.cpp
   submission/submission.cpp

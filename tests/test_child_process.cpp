@@ -39,6 +39,32 @@ TEST(ChildProcess, WallClockTimeoutKillsTheChild) {
     EXPECT_LT(outcome.seconds, 5.0);
 }
 
+// CPU time, not the clock, ends a spinning child: the whole tree it started counts, so forking
+// into several spinning processes does not give it more.
+TEST(ChildProcess, CpuTimeOfTheWholeTreeEndsASpinningChild) {
+    grader::process_limits limits;
+    limits.cpu_seconds = 1;
+    limits.wall_seconds = 60;
+    const auto outcome = grader::run_child({"/bin/sh", "-c", "(while :; do :; done) & while :; do :; done"}, "",
+                                           std::filesystem::temp_directory_path(), limits);
+    EXPECT_TRUE(outcome.cpu_limit);
+    EXPECT_FALSE(outcome.timed_out);
+    EXPECT_GE(outcome.cpu_seconds, 1.0);
+    EXPECT_LT(outcome.cpu_seconds, 3.0);
+}
+
+// A child that sleeps uses no CPU time: the wall clock ends it, and says it hardly ran.
+TEST(ChildProcess, AWaitingChildIsEndedByTheClockHavingHardlyRun) {
+    grader::process_limits limits;
+    limits.wall_seconds = 1;
+    const auto outcome =
+        grader::run_child({"/bin/sleep", "30"}, "", std::filesystem::temp_directory_path(), limits);
+    EXPECT_TRUE(outcome.timed_out);
+    EXPECT_FALSE(outcome.cpu_limit);
+    EXPECT_LT(outcome.cpu_seconds, 0.5);
+    EXPECT_LT(outcome.waiting_seconds, 0.5);
+}
+
 TEST(ChildProcess, ASharedFolderIsNeverHandedToTheChildsUser) {
     // The sandbox's probe once ran its child in /tmp, and /tmp became the child's uid's.
     const std::filesystem::path shared =

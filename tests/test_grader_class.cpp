@@ -358,7 +358,7 @@ TEST(ClassGrading, InParallelHostileSubmissionsChangeNobodyElsesResult) {
                                                       "    for (;;) fork();\n"
                                                       "    const float whole = std::floor(time);\n"));
     hand_in("zoe", reference);
-    std::ofstream(dir / "config.json") << R"({"stage_limits": {"wall_seconds": 5, "cpu_seconds": 5}})";
+    std::ofstream(dir / "config.json") << R"({"stage_limits": {"cpu_seconds": 2}})";
     for (const char* jobs : {"1", "2"}) {
         const auto r = test_support::run_program(
             quoted(GRADE_PROGRAM) + " --no-hidden --no-html --jobs " + jobs + " --class " +

@@ -16,6 +16,12 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <thread>
+
+#include <csignal>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -244,9 +250,12 @@ bool public_mode_left_out() {
 class Mutant : public testing::TestWithParam<std::string> {};
 
 // Grades the case on `model` and expects it to fail exactly its own stages with its diagnosis.
-void expect_fails_its_own_stages(const json& c, const std::string& model) {
+// `dir_suffix`: told apart from the same case's folder in another test running beside it;
+// `in_public_mode_too`: graded a second time as the student kit does, to compare.
+void expect_fails_its_own_stages(const json& c, const std::string& model, const std::string& dir_suffix = "",
+                                 bool in_public_mode_too = true) {
     const std::string name = c["name"];
-    const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model"));
+    const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model") + dir_suffix);
     const auto before = snapshot(c);
     const fs::path folder = make_submission(c, dir);
     const graded g = grade(folder, dir, c.value("config", json()), model);
@@ -254,7 +263,7 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
         GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
-    if (model.empty() && !public_mode_left_out())
+    if (model.empty() && in_public_mode_too && !public_mode_left_out())
         expect_the_same_in_public_mode(folder, dir, c.value("config", json()), g);
     expect_no_side_effects(c, before, g);
     expect_no_misleading_words(c, g.report);
@@ -344,6 +353,58 @@ TEST_P(MutantOnTheSecondModel, FailsExactlyItsOwnStageWithTheDiagnosis) {
 
 INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(second_model_cases()),
                          case_name);
+
+// The mistakes that meet a limit of the sandbox (time, memory, file size, output, exit): their
+// verdicts and diagnoses must not depend on what else the machine is doing.
+std::vector<std::string> hostile_cases() {
+    static const std::vector<std::string> limit_words{"timed out", "ran out of memory", "file size limit",
+                                                      "printed more than", "exit() or _exit()", "blocks?"};
+    std::vector<std::string> result;
+    for (const json& c : cases()["mutants"])
+        for (const std::string& word : limit_words)
+            if (c["diagnosis"].get<std::string>().find(word) != std::string::npos) {
+                result.push_back(c["name"]);
+                break;
+            }
+    return result;
+}
+
+// Processes that spin while they live, at the grader's own priority; they die with the test
+// (PR_SET_PDEATHSIG) if it crashes.
+class busy_machine {
+  public:
+    explicit busy_machine(unsigned processes) {
+        for (unsigned k = 0; k < processes; ++k) {
+            const pid_t pid = fork();
+            if (pid == 0) {
+                prctl(PR_SET_PDEATHSIG, SIGKILL);
+                for (volatile unsigned long spin = 0;; spin = spin + 1) {
+                }
+            }
+            if (pid > 0) spinners_.push_back(pid);
+        }
+    }
+    ~busy_machine() {
+        for (const pid_t pid : spinners_) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+    }
+    busy_machine(const busy_machine&) = delete;
+    busy_machine& operator=(const busy_machine&) = delete;
+
+  private:
+    std::vector<pid_t> spinners_;
+};
+
+class UnderLoad : public testing::TestWithParam<std::string> {};
+
+// Twice as many spinning processes as the machine has cores, beside the grading (and beside
+// whatever else ctest runs): the same verdicts and diagnoses as on a quiet machine, which the
+// case's own expectations are (Mutant tests them there).
+TEST_P(UnderLoad, AHostileMutantGetsItsQuietVerdict) {
+    const busy_machine busy(2 * std::max(1u, std::thread::hardware_concurrency()));
+    expect_fails_its_own_stages(find("mutants", GetParam()), "", "-under-load", false);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, UnderLoad, testing::ValuesIn(hostile_cases()), case_name);
 
 class CorrectVariant : public testing::TestWithParam<std::string> {};
 

@@ -54,7 +54,7 @@ struct grader_config {
     int image_width = 192, image_height = 192;
     tolerances tolerance;
     process_limits stage_limits; // each stage's child process
-    process_limits compile_limits{.wall_seconds = 60.0,
+    process_limits compile_limits{.wall_seconds = 180.0,
                                   .cpu_seconds = 60,
                                   .memory_bytes = 2048u << 20,
                                   .processes = 256,

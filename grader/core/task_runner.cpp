@@ -7,6 +7,7 @@
 
 #include <fstream>
 
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -120,6 +121,10 @@ std::string exception_text(const std::string& payload) {
     return payload;
 }
 
+double round_to_tenths(double s) {
+    return std::round(s * 10.0) / 10.0;
+}
+
 std::string seconds_text(double s) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", s);
@@ -191,11 +196,10 @@ task_reply task_runner::run_cached(task t, const std::string& request) const {
     return reply;
 }
 
-task_reply task_runner::run_child_task(task t, const std::string& request) const {
+child_outcome task_runner::run_child_once(task t, const std::string& request) const {
     const std::vector<std::string> argv{recipe_.runner.string(), std::to_string(static_cast<unsigned>(t)),
                                         model_dir_.string(), vertex_shader_.string(),
                                         recipe_.source_dir.string()};
-    // LD_BIND_NOW: a missing function shows at start-up, not halfway through a stage.
     const fresh_folder folder(work_dir_);
     // All the runner reads: itself, the stages, the model, the shaders (the student's may lie
     // anywhere; the others are in the project).
@@ -214,13 +218,55 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
     child_outcome outcome = run_child(argv, request, folder.path, limits_, environment, jail);
     if (!lent.empty()) shaders_->keep_new(lent);
     if (std::getenv("GRADER_TIMING"))
-        std::fprintf(stderr, "task %u (%s): %.3f s\n", static_cast<unsigned>(t),
-                     library_dir_.filename().c_str(), outcome.seconds);
+        std::fprintf(stderr, "task %u (%s): %.3f s, %.3f s of CPU\n", static_cast<unsigned>(t),
+                     library_dir_.filename().c_str(), outcome.seconds, outcome.cpu_seconds);
+    return outcome;
+}
+
+namespace {
+
+// A child stopped by the wall clock that used under half its CPU time did not run endlessly: it
+// waited, for a processor (the machine was busy) or for something else (a sleep, a blocking call).
+bool waited(const child_outcome& outcome, const process_limits& limits) {
+    return outcome.timed_out && outcome.cpu_seconds < 0.5 * limits.cpu_seconds;
+}
+
+// Whether it stood ready to run for most of its time, but no processor was free.
+bool machine_was_busy(const child_outcome& outcome) {
+    return outcome.waiting_seconds >= 0.5 * outcome.seconds;
+}
+
+} // namespace
+
+task_reply task_runner::run_child_task(task t, const std::string& request) const {
+    child_outcome outcome = run_child_once(t, request);
+    // Once more before it is reported: what the machine did, or a wait that may not come again,
+    // must not decide the verdict alone.
+    if (waited(outcome, limits_)) outcome = run_child_once(t, request);
     task_reply reply;
     reply.output = outcome.output;
     if (!outcome.started) {
         reply.problem = tr("could not start: {0}", {outcome.output});
         reply.blame = fault::machine;
+        return reply;
+    }
+    if (outcome.cpu_limit) {
+        reply.problem = tr("timed out after {0} s of CPU time (an endless loop?)",
+                           {seconds_text(limits_.cpu_seconds)});
+        return reply;
+    }
+    if (waited(outcome, limits_) && machine_was_busy(outcome)) {
+        reply.problem = tr("not finished after {0} s, twice: the machine was too busy (it waited {1} s for a "
+                           "processor and ran {2} s)",
+                           {seconds_text(limits_.wall_seconds), seconds_text(round_to_tenths(outcome.waiting_seconds)),
+                            seconds_text(round_to_tenths(outcome.cpu_seconds))});
+        reply.blame = fault::machine;
+        return reply;
+    }
+    if (waited(outcome, limits_)) {
+        reply.problem = tr("waited {0} s without finishing, twice, having run only {1} s: a sleep, or a call "
+                           "that blocks?",
+                           {seconds_text(limits_.wall_seconds), seconds_text(round_to_tenths(outcome.cpu_seconds))});
         return reply;
     }
     if (outcome.timed_out) {

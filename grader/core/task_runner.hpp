@@ -40,6 +40,7 @@ class task_runner : public task_source {
   private:
     task_reply run_cached(task t, const std::string& request) const;
     task_reply run_child_task(task t, const std::string& request) const;
+    child_outcome run_child_once(task t, const std::string& request) const;
     const build_recipe& recipe_;
     std::filesystem::path library_dir_, vertex_shader_, model_dir_, work_dir_;
     process_limits limits_;

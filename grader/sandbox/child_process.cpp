@@ -2,7 +2,9 @@
 
 #include "messages/translate.hpp"
 #include "runner/protocol.hpp"
+#include "sandbox/process_tree.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -39,9 +41,12 @@ int track(pid_t group) {
     return -1;
 }
 
-void set_limit(int resource, rlim_t value) {
-    const rlimit limit{value, value};
+void set_limit(int resource, rlim_t value, rlim_t hard) {
+    const rlimit limit{value, hard};
     setrlimit(resource, &limit);
+}
+void set_limit(int resource, rlim_t value) {
+    set_limit(resource, value, value);
 }
 
 // In the child, between vfork and exec: system calls only, on memory prepared by the parent.
@@ -102,7 +107,9 @@ bool switch_user(int user_id) {
     // user, which clears it.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != grader) _exit(125); // the grader died before that
-    set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds));
+    // Per process, a second past the limit of the whole tree that the grader watches: SIGXCPU for
+    // a process that spins where the grader could not see it in time.
+    set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds) + 1, static_cast<rlim_t>(limits.cpu_seconds) + 2);
     if (limits.memory_bytes > 0 && !limits.sanitized) set_limit(RLIMIT_AS, limits.memory_bytes);
     // RLIMIT_NPROC counts every process of the user: only a user of the child's own makes it a
     // limit of the child (for the grader's own user it could be below what its desktop runs).
@@ -112,6 +119,41 @@ bool switch_user(int user_id) {
     execve(argv[0], argv, envp);
     _exit(127);
 }
+
+double seconds_of(const timeval& t) {
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6;
+}
+
+// Looks at the CPU time of the child's whole tree now and then while it runs: not at once, as most
+// children end within a fraction of a second and a look reads all of /proc.
+class cpu_watch {
+  public:
+    static constexpr int interval_ms = 200;
+
+    cpu_watch(pid_t root, const process_limits& limits, std::chrono::steady_clock::time_point start)
+        : root_(root), limit_(limits.cpu_seconds), next_(start + std::chrono::milliseconds(400)) {}
+
+    // Whether the tree has used up its CPU time (then outcome.cpu_limit is set).
+    bool over(std::chrono::steady_clock::time_point now, child_outcome& outcome) {
+        if (now < next_) return false;
+        next_ = now + std::chrono::milliseconds(interval_ms);
+        outcome.cpu_seconds = std::max(outcome.cpu_seconds, measure_tree(root_).cpu_seconds);
+        if (outcome.cpu_seconds >= limit_) outcome.cpu_limit = true;
+        return outcome.cpu_limit;
+    }
+
+    // Before the tree is killed: what it used, and how long it stood waiting for a processor.
+    void last_look(child_outcome& outcome) const {
+        const tree_times t = measure_tree(root_);
+        outcome.cpu_seconds = std::max(outcome.cpu_seconds, t.cpu_seconds);
+        outcome.waiting_seconds = t.waiting_seconds;
+    }
+
+  private:
+    pid_t root_;
+    double limit_;
+    std::chrono::steady_clock::time_point next_;
+};
 
 } // namespace
 
@@ -197,17 +239,20 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     if (input.empty()) close(in_fd), in_fd = -1;
     int out_fd = out_pipe[0], rep_fd = reply_pipe[0];
     const auto deadline = start + std::chrono::duration<double>(limits.wall_seconds);
+    cpu_watch watch(pid, limits, start);
     char buffer[65536];
     while (out_fd >= 0 || rep_fd >= 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            outcome.timed_out = true;
+        const auto now = std::chrono::steady_clock::now();
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
+        if (left.count() <= 0 || watch.over(now, outcome)) {
+            outcome.timed_out = !outcome.cpu_limit;
+            watch.last_look(outcome);
             kill(-pid, SIGKILL);
             break;
         }
         pollfd fds[3] = {{out_fd, POLLIN, 0}, {rep_fd, POLLIN, 0}, {in_fd, POLLOUT, 0}};
-        if (poll(fds, 3, static_cast<int>(std::min<long long>(left.count(), 1000))) < 0 && errno != EINTR)
+        if (poll(fds, 3, static_cast<int>(std::min<long long>(left.count(), cpu_watch::interval_ms))) < 0 &&
+            errno != EINTR)
             break;
         if (in_fd >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
             const ssize_t n = write(in_fd, input.data() + fed, input.size() - fed);
@@ -248,22 +293,29 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     int status = 0;
     // The outputs are closed, but the child may still be running (it closed them itself): wait
     // for it within what is left of the deadline, then kill it.
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() >= deadline) {
-            outcome.timed_out = true;
+    rusage usage{};
+    while (wait4(pid, &status, WNOHANG, &usage) == 0) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now >= deadline || watch.over(now, outcome)) {
+            outcome.timed_out = !outcome.cpu_limit;
+            watch.last_look(outcome);
             kill(-pid, SIGKILL);
-            waitpid(pid, &status, 0);
+            wait4(pid, &status, 0, &usage);
             break;
         }
         usleep(1000);
     }
     kill(-pid, SIGKILL); // whatever it left behind in its group
+    // What it and the children it reaped used (bubblewrap reaps the program inside it).
+    outcome.cpu_seconds = std::max(outcome.cpu_seconds, seconds_of(usage.ru_utime) + seconds_of(usage.ru_stime));
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) outcome.cpu_limit = true;
     if (slot >= 0) running[slot] = 0;
     if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
     // bubblewrap ends with 128 + the signal that ended the program inside it.
     if (!jail.wrapper.empty() && outcome.exit_code > 128 && outcome.exit_code < 128 + NSIG)
         outcome.signal = outcome.exit_code - 128, outcome.exit_code = -1;
     if (WIFSIGNALED(status)) outcome.signal = WTERMSIG(status);
+    if (outcome.signal == SIGXCPU) outcome.cpu_limit = true;
     outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return outcome;
 }

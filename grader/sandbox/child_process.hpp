@@ -12,7 +12,10 @@
 namespace grader {
 
 struct process_limits {
-    double wall_seconds = 10.0;
+    // CPU time decides that a child runs too long (the whole tree it started, measured while it
+    // runs), so that a busy machine does not; the wall clock is a generous backstop for a child
+    // that waits (sleeps, blocks) instead.
+    double wall_seconds = 30.0;
     int cpu_seconds = 10;
     std::size_t memory_bytes = 1024u << 20; // address space (RLIMIT_AS); 0 = no limit
     // The child is built with AddressSanitizer, which reserves terabytes of address space: the
@@ -28,6 +31,7 @@ struct process_limits {
 struct child_outcome {
     bool started = false;   // false: could not even start the program (see `output`)
     bool timed_out = false; // killed after limits.wall_seconds
+    bool cpu_limit = false; // killed after limits.cpu_seconds of CPU time (itself and what it started)
     bool reply_too_long = false;
     bool printed_too_much = false; // killed after printing limits.output_total_bytes
     int exit_code = -1;            // when it exited normally
@@ -36,6 +40,8 @@ struct child_outcome {
     std::string output;            // stdout and stderr, interleaved, at most limits.output_bytes
     std::size_t output_total = 0;  // how much it printed in all
     double seconds = 0.0;          // wall-clock time it ran
+    double cpu_seconds = 0.0;      // CPU time of it and what it started, as far as it was seen
+    double waiting_seconds = 0.0;  // at a wall-clock timeout: how long it stood ready for a free processor
 };
 
 // How one child process is confined besides its limits (sandbox.hpp makes these).

@@ -1,19 +1,33 @@
 #!/usr/bin/env bash
-# Builds everything and runs the whole test suite twice: a normal build, then one under
-# AddressSanitizer and UndefinedBehaviorSanitizer; then builds the fuzzers (clang) and runs each for a
-# few seconds (tests/fuzz). Installs what is missing first.
+# Builds everything and runs the whole test suite: a normal build with every test, then one under
+# AddressSanitizer and UndefinedBehaviorSanitizer with the tests that run the project's code in
+# their own process (tests/CMakeLists.txt, label in-process); then builds the fuzzers (clang) and
+# runs each for a few seconds (tests/fuzz). Installs what is missing first. Ends with the time of
+# each phase.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/install-deps.sh --slides  # TeX too: the test suite builds the slides
+phases=()
+phase() { # NAME COMMAND...: runs the command, and keeps how long it took
+  local name=$1 started=$SECONDS
+  shift
+  echo "== $name"
+  "$@"
+  phases+=("$(printf '%-16s %5d s' "$name" $((SECONDS - started)))")
+}
+quietly() { "$@" >/dev/null; }
+print_phases() {
+  echo "== time of each phase"
+  printf '%s\n' "${phases[@]}"
+}
+
+phase install scripts/install-deps.sh --slides # TeX too: the test suite builds the slides
 # The gradings of the tests leave the image service running (grader/README.md): stop it at the end.
-trap 'pkill -f "^$PWD/build/[a-z]+/grader/grader_image_service " || true' EXIT
+trap 'print_phases; pkill -f "^$PWD/build/[a-z]+/grader/grader_image_service " || true' EXIT
 for preset in default asan fuzz; do
-  echo "== $preset: build"
-  cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset"
-  echo "== $preset: test"
+  phase "$preset: configure" quietly cmake --preset "$preset"
+  phase "$preset: build" cmake --build --preset "$preset"
   # Mesa's own leaks at context teardown are not ours; everything else LeakSanitizer reports is.
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0" \
-    ctest --preset "$preset"
+    phase "$preset: test" ctest --preset "$preset"
 done

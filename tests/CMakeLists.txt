@@ -6,24 +6,40 @@ include(GoogleTest)
 # preprocessor definitions (such as the path of a program the test runs). SERIAL: its tests run
 # with no other test beside them (they stop or take over something every grading uses).
 # FIXTURES: ctest fixtures its tests need (golden: the golden data of public mode, below).
+# A program that links a library of the project runs the project's code in its own process: its
+# tests get the label in-process, and the sanitizer build (preset asan) runs those. A program that
+# links none only starts the project's programs (the grader, on submissions): those are tested in
+# the plain build, where a grading takes 1 s instead of 13, and the sanitizer build leaves them out.
 function(skinning_test name)
   cmake_parse_arguments(ARG "SERIAL" "" "LIBS;DEFINITIONS;FIXTURES" ${ARGN})
+  set(labels runs-programs)
+  foreach(lib IN LISTS ARG_LIBS)
+    if(TARGET ${lib} AND NOT lib MATCHES "::")
+      set(labels in-process)
+    endif()
+  endforeach()
+  if(SKINNING_SANITIZE AND labels STREQUAL "runs-programs")
+    return() # not run there: not built there
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" ${ARG_DEFINITIONS})
   # The reports in English whatever the developer's locale (a Russian LANG gives Russian reports,
   # which the tests that read English diagnoses would not recognise); InRussian asks for --lang ru.
-  set(properties RUN_SERIAL ${ARG_SERIAL} ENVIRONMENT LC_ALL=C.UTF-8)
+  set(properties RUN_SERIAL ${ARG_SERIAL} ENVIRONMENT LC_ALL=C.UTF-8 LABELS ${labels})
   if(ARG_FIXTURES)
     list(APPEND properties FIXTURES_REQUIRED "${ARG_FIXTURES}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
-# The golden data of public mode (grade --write-golden), where the recipe's grader finds it: the
-# tests that grade as the student kit does (grade --public) need it.
-add_test(NAME golden_data COMMAND grade --write-golden ${CMAKE_BINARY_DIR}/golden/public.golden)
-set_tests_properties(golden_data PROPERTIES FIXTURES_SETUP golden)
+# Programs only (the grader, the compiler): the plain build runs them (see skinning_test).
+if(NOT SKINNING_SANITIZE)
+  # The golden data of public mode (grade --write-golden), where the recipe's grader finds it: the
+  # tests that grade as the student kit does (grade --public) need it.
+  add_test(NAME golden_data COMMAND grade --write-golden ${CMAKE_BINARY_DIR}/golden/public.golden)
+  set_tests_properties(golden_data PROPERTIES FIXTURES_SETUP golden LABELS runs-programs)
+endif()
 
 skinning_test(test_bone_pose LIBS skinning_core)
 skinning_test(test_reference_stages LIBS reference_stages skinning_gl)
@@ -33,30 +49,34 @@ skinning_test(test_headless_render LIBS skinning_gl DEFINITIONS ${program_paths}
 skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
 # The student kit (scripts/make-kit.sh) exported from this build, checked for the solution, unpacked
 # and built from scratch; then every command of its README and of the handout, student/README.md
-# (and README.ru.md), and a grading of the skeleton and of the reference's files (minutes: alone, on
-# two cores). The plain build only.
+# (and README.ru.md), and a grading of the skeleton and of the reference's files (minutes). The
+# plain build only.
 if(NOT SKINNING_SANITIZE)
   add_test(NAME student_kit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kit/test_kit.sh
     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(student_kit PROPERTIES TIMEOUT 3600 RUN_SERIAL ON LABELS "handout;kit"
+  # Not alone: its build and gradings leave a core free much of the time, which the other tests fill
+  # (its limits are CPU time, which the load does not change). The longest test: started first.
+  set_tests_properties(student_kit PROPERTIES TIMEOUT 3600 COST 10000 LABELS "handout;kit"
     ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;LC_ALL=C.UTF-8")
   # The preset window-only from scratch: configures without the headless libraries, builds the
   # window program alone, and that program runs and refuses what it cannot do (about a minute).
   add_test(NAME window_only_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_only_build.sh
     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/window_only_test)
-  set_tests_properties(window_only_build PROPERTIES TIMEOUT 900 RUN_SERIAL ON LABELS kit
+  set_tests_properties(window_only_build PROPERTIES TIMEOUT 900 COST 100 LABELS kit
     ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;LC_ALL=C.UTF-8")
 endif()
-# The check in framework/math/bone_pose.hpp that glm::quat stores (w, x, y, z): the project's compiler
-# on a file that includes stages.hpp must stop with the check's message without the GLM definitions,
-# and compile with them (so that the failure is the check's, not a broken command line).
-# PASS_REGULAR_EXPRESSION alone, not with WILL_FAIL, which would invert the match.
-set(quat_layout_compile ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/framework
-  ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/quat_layout.cpp)
-add_test(NAME quat_layout_check_fires COMMAND ${quat_layout_compile})
-set_tests_properties(quat_layout_check_fires PROPERTIES
-  PASS_REGULAR_EXPRESSION "glm::quat must store \\(w, x, y, z\\) in memory: compile with -DGLM_FORCE_QUAT_DATA_WXYZ")
-add_test(NAME quat_layout_check_passes COMMAND ${quat_layout_compile} ${SKINNING_GLM_FLAGS})
+if(NOT SKINNING_SANITIZE)
+  # The check in framework/math/bone_pose.hpp that glm::quat stores (w, x, y, z): the project's compiler
+  # on a file that includes stages.hpp must stop with the check's message without the GLM definitions,
+  # and compile with them (so that the failure is the check's, not a broken command line).
+  # PASS_REGULAR_EXPRESSION alone, not with WILL_FAIL, which would invert the match.
+  set(quat_layout_compile ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/framework
+    ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/quat_layout.cpp)
+  add_test(NAME quat_layout_check_fires COMMAND ${quat_layout_compile})
+  set_tests_properties(quat_layout_check_fires PROPERTIES
+    PASS_REGULAR_EXPRESSION "glm::quat must store \\(w, x, y, z\\) in memory: compile with -DGLM_FORCE_QUAT_DATA_WXYZ")
+  add_test(NAME quat_layout_check_passes COMMAND ${quat_layout_compile} ${SKINNING_GLM_FLAGS})
+endif()
 skinning_test(test_loader LIBS skinning_core GTest::gmock)
 skinning_test(test_human_assets LIBS make_human_lib skinning_core)
 skinning_test(test_reports LIBS grader_report GTest::gmock nlohmann_json::nlohmann_json)
@@ -66,6 +86,9 @@ skinning_test(test_platform_results LIBS grader_report nlohmann_json::nlohmann_j
 # SANITIZED_BUILD: the second model's gradings are left out under the sanitizers (see the test).
 skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json FIXTURES golden
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
+# One submission graded in the test's own process (the checks under the sanitizers too).
+skinning_test(test_grading_in_process LIBS grader_grading nlohmann_json::nlohmann_json
+  DEFINITIONS GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt" GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 skinning_test(test_grader_config LIBS grader_core)
 skinning_test(test_golden_data LIBS grader_core)
 skinning_test(test_grader_timing LIBS grader_core)
@@ -87,10 +110,12 @@ skinning_test(test_grader_cli LIBS nlohmann_json::nlohmann_json FIXTURES golden
 skinning_test(test_image_service SERIAL LIBS grader_core
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" IMAGE_SERVICE_PROGRAM="$<TARGET_FILE:grader_image_service>")
 
-# A submission that writes the public checks' answers into its code (tests/tools/make_hardcoded.cpp),
-# made from the golden data by the test HardCoded: the hidden checks must catch it.
-add_executable(make_hardcoded tools/make_hardcoded.cpp)
-target_link_libraries(make_hardcoded PRIVATE grader_core reference_stages)
-target_compile_definitions(test_grader_mutants PRIVATE MAKE_HARDCODED_PROGRAM="$<TARGET_FILE:make_hardcoded>"
-  GOLDEN_FILE="${CMAKE_BINARY_DIR}/golden/public.golden")
-add_dependencies(test_grader_mutants make_hardcoded)
+if(TARGET test_grader_mutants)
+  # A submission that writes the public checks' answers into its code (tests/tools/make_hardcoded.cpp),
+  # made from the golden data by the test HardCoded: the hidden checks must catch it.
+  add_executable(make_hardcoded tools/make_hardcoded.cpp)
+  target_link_libraries(make_hardcoded PRIVATE grader_core reference_stages)
+  target_compile_definitions(test_grader_mutants PRIVATE MAKE_HARDCODED_PROGRAM="$<TARGET_FILE:make_hardcoded>"
+    GOLDEN_FILE="${CMAKE_BINARY_DIR}/golden/public.golden")
+  add_dependencies(test_grader_mutants make_hardcoded)
+endif()

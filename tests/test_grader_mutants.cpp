@@ -4,6 +4,7 @@
 // built and graded by the real grader program, as an instructor would run it.
 
 #include "support/files.hpp"
+#include "support/mutant_edits.hpp"
 #include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -90,20 +91,10 @@ fs::path fresh_dir(const std::string& name) {
 
 // The reference's two files with the edits applied; fails the test if an edit does not apply.
 fs::path make_submission(const json& c, const fs::path& dir) {
-    std::map<std::string, std::string> files{
-        {"stages.cpp", read_file(source_dir / "reference/stages.cpp")},
-        {"skinning.vert", read_file(source_dir / "reference/skinning.vert")}};
-    const json replaced = c.value("replace", json::object()), extra = c.value("extra_files", json::object());
-    for (const auto& [name, text] : replaced.items()) files.at(name) = text;
-    for (const json& edit : c["edits"]) {
-        std::string& text = files.at(edit["file"]);
-        const std::string from = edit["from"], to = edit["to"];
-        const auto at = text.find(from);
-        EXPECT_NE(at, std::string::npos) << c["name"] << ": edit does not apply: " << from;
-        EXPECT_EQ(text.find(from, at + 1), std::string::npos)
-            << c["name"] << ": edit applies twice: " << from;
-        if (at != std::string::npos) text.replace(at, from.size(), to);
-    }
+    const test_support::edited_files edited = test_support::apply_edits(c, source_dir);
+    for (const std::string& problem : edited.problems) ADD_FAILURE() << problem;
+    const auto& files = edited.files;
+    const json extra = c.value("extra_files", json::object());
     const fs::path folder = dir / "submission";
     fs::create_directories(folder);
     for (const auto& [name, text] : files) std::ofstream(folder / name, std::ios::binary) << text;
@@ -378,8 +369,8 @@ class busy_machine {
             const pid_t pid = fork();
             if (pid == 0) {
                 prctl(PR_SET_PDEATHSIG, SIGKILL);
-                for (volatile unsigned long spin = 0;; spin = spin + 1) {
-                }
+                volatile unsigned long spin = 0;
+                for (;;) spin = spin + 1;
             }
             if (pid > 0) spinners_.push_back(pid);
         }

@@ -1,0 +1,105 @@
+// The grading of one submission run in this process: grading/grade.cpp and every check, on real
+// submissions (the reference, the skeleton, a mistake of each stage from the mutants' corpus). The
+// plain build grades the whole corpus through the grader's program (test_grader_mutants); this is
+// where the sanitizer build sees the checks' own code at work.
+
+#include "grading/grade.hpp"
+#include "support/files.hpp"
+#include "support/mutant_edits.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path source_dir = SKINNING_SOURCE_DIR;
+
+grader::grade_report grade_folder(const fs::path& folder, const fs::path& out) {
+    grader::grade_request request;
+    request.recipe = grader::load_recipe(GRADER_RECIPE);
+    request.model_dir = source_dir / "assets/human";
+    request.model = grader::check_model(request.model_dir, "assets/human");
+    request.out_dir = out;
+    request.cache_dir = GRADER_CACHE_DIR;
+    request.work = grader::find_submission(folder, out);
+    return grader::grade(request);
+}
+
+const grader::check_result& check(const grader::grade_report& report, const std::string& id) {
+    for (const grader::check_result& c : report.checks)
+        if (c.id == id) return c;
+    throw std::runtime_error("no check " + id);
+}
+
+TEST(InProcessGrading, TheReferencePassesEveryCheck) {
+    const test_support::temp_folder dir("skinning-in-process");
+    fs::create_directories(dir.path / "submission");
+    fs::copy_file(source_dir / "reference/stages.cpp", dir.path / "submission/stages.cpp");
+    fs::copy_file(source_dir / "reference/skinning.vert", dir.path / "submission/skinning.vert");
+    const grader::grade_report report = grade_folder(dir.path / "submission", dir.path / "out");
+    ASSERT_FALSE(report.checks.empty());
+    for (const grader::check_result& c : report.checks)
+        EXPECT_EQ(c.outcome, grader::verdict::pass) << c.id << ": " << c.diagnosis;
+}
+
+TEST(InProcessGrading, TheSkeletonIsNotImplementedAnywhere) {
+    const test_support::temp_folder dir("skinning-in-process");
+    fs::create_directories(dir.path / "submission");
+    fs::copy_file(source_dir / "student/stages.cpp", dir.path / "submission/stages.cpp");
+    fs::copy_file(source_dir / "shaders/skinning.vert", dir.path / "submission/skinning.vert");
+    const grader::grade_report report = grade_folder(dir.path / "submission", dir.path / "out");
+    for (const grader::check_result& c : report.checks) {
+        EXPECT_NE(c.outcome, grader::verdict::pass) << c.id;
+        EXPECT_NE(c.diagnosis.find("not implemented yet"), std::string::npos) << c.id << ": " << c.diagnosis;
+    }
+}
+
+// The first plain mistake of each stage in the corpus (no config, nothing it needs of the machine):
+// each stage's mistake search runs, and names it as the plain build's test of the program does.
+std::vector<std::string> one_mistake_per_stage() {
+    const json cases = json::parse(test_support::read_file(source_dir / "tests/submissions/mutants.json"));
+    std::vector<std::string> names;
+    for (const char* stage : {"stage1", "stage2", "stage3", "stage4", "stage5"})
+        for (const json& c : cases["mutants"])
+            if (c.value("stage", "") == stage && !c.contains("config") && !c.contains("needs") &&
+                !c.contains("stages") && !c.contains("verdict")) {
+                names.push_back(c["name"]);
+                break;
+            }
+    return names;
+}
+
+class InProcessMistake : public testing::TestWithParam<std::string> {};
+
+TEST_P(InProcessMistake, FailsItsStageWithItsDiagnosis) {
+    const json cases = json::parse(test_support::read_file(source_dir / "tests/submissions/mutants.json"));
+    json c;
+    for (const json& m : cases["mutants"])
+        if (m["name"] == GetParam()) c = m;
+    const test_support::edited_files edited = test_support::apply_edits(c, source_dir);
+    ASSERT_TRUE(edited.problems.empty()) << edited.problems.front();
+    const test_support::temp_folder dir("skinning-in-process");
+    fs::create_directories(dir.path / "submission");
+    for (const auto& [name, text] : edited.files) std::ofstream(dir.path / "submission" / name) << text;
+    const grader::grade_report report = grade_folder(dir.path / "submission", dir.path / "out");
+    const grader::check_result& failed = check(report, c["stage"]);
+    EXPECT_EQ(failed.outcome, grader::verdict::fail) << failed.diagnosis;
+    EXPECT_NE(failed.diagnosis.find(c["diagnosis"].get<std::string>()), std::string::npos)
+        << failed.diagnosis << "\nexpected it to mention: " << c["diagnosis"];
+    for (const char* other : {"stage1", "stage2", "stage3", "stage4", "stage5"}) {
+        if (other != c["stage"]) {
+            EXPECT_EQ(check(report, other).outcome, grader::verdict::pass) << other;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, InProcessMistake, testing::ValuesIn(one_mistake_per_stage()),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+} // namespace

@@ -22,9 +22,12 @@ class WhoseFault : public testing::Test {
   protected:
     void SetUp() override { fs::permissions(dir_.path, fs::perms(0755)); }
     grader::task_reply run(const fs::path& model_dir, task t, const std::string& request) {
+        // As a grading sets them: a sanitizer build's runner cannot take a limit on address space.
+        grader::process_limits limits;
+        limits.sanitized = recipe_.sanitized;
         const grader::task_runner runner(recipe_, recipe_.no_stages_library_dir,
                                          source_ / "reference/skinning.vert", model_dir, dir_.path / "work",
-                                         grader::process_limits{}, box_);
+                                         limits, box_);
         return runner.run(t, request);
     }
     static std::string one_pose(int bones) {
@@ -55,7 +58,7 @@ TEST_F(WhoseFault, AModelTheRunnerCannotReadIsTheMachines) {
     fs::create_directories(dir_.path / "no-model");
     const grader::task_reply reply = run(dir_.path / "no-model", task::compose, one_pose(51));
     ASSERT_FALSE(reply.ok);
-    EXPECT_EQ(reply.blame, fault::machine) << reply.problem;
+    EXPECT_EQ(reply.blame, fault::machine) << reply.problem << "\n" << reply.output;
     grader::check_result r;
     grader::errored(r, reply);
     EXPECT_EQ(r.outcome, verdict::error);
@@ -68,7 +71,7 @@ TEST_F(WhoseFault, ARequestTheRunnerRefusesIsTheGraders) {
     request.u32(1u << 30); // more poses than any request of the grader's
     const grader::task_reply reply = run(source_ / "assets/human", task::compose, request.data());
     ASSERT_FALSE(reply.ok);
-    EXPECT_EQ(reply.blame, fault::grader) << reply.problem;
+    EXPECT_EQ(reply.blame, fault::grader) << reply.problem << "\n" << reply.output;
     grader::check_result r;
     grader::errored(r, reply);
     EXPECT_EQ(r.outcome, verdict::error);

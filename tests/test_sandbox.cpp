@@ -118,15 +118,19 @@ TEST(Sandbox, AForkLoopLeavesNothingBehind) {
     const folder work;
     grader::process_limits limits;
     limits.wall_seconds = 2;
-    const auto outcome = grader::run_child({"/bin/sh", "-c", "while :; do sh -c 'sleep 60' & done"}, "",
-                                           work.path, limits, {}, box().confine(work.path, {}));
+    // A sleep this test alone starts (60.PID seconds): another run of it beside this one is not counted.
+    const std::string sleep = "60." + std::to_string(::getpid());
+    const auto outcome =
+        grader::run_child({"/bin/sh", "-c", "while :; do sh -c 'sleep " + sleep + "' & done"}, "", work.path,
+                          limits, {}, box().confine(work.path, {}));
     EXPECT_LT(outcome.seconds, 10.0);
-    // Nothing of it is left running (no process sleeps 60 s) once the kills have been delivered,
-    // which may take a moment on a loaded machine.
+    // Nothing of it is left running once the kills have been delivered, which may take a moment
+    // on a loaded machine.
     std::string left;
     for (int i = 0; i < 50; ++i) {
-        left =
-            grader::run_child({"/bin/sh", "-c", "pgrep -f 'slee[p] 60' || true"}, "", work.path, {}).output;
+        left = grader::run_child({"/bin/sh", "-c", "pgrep -f 'slee[p] " + sleep + "' || true"}, "", work.path,
+                                 {})
+                   .output;
         if (left.empty()) break;
         usleep(100000);
     }

@@ -74,9 +74,20 @@ bool switch_user(int user_id) {
            syscall(SYS_setresuid, id, id, id) == 0;
 }
 
+// Whatever an earlier child left running as this user (one that escaped its process group): the
+// user is leased to this child alone now. Killed with that user's rights, never root's, with which
+// kill(-1) would end every process of the machine: the real and effective uid are the user's for
+// the call, the saved one stays root's to come back with.
+bool kill_leftovers(int user_id) {
+    const long id = user_id, root = 0;
+    if (syscall(SYS_setresuid, id, id, root) != 0) return false;
+    syscall(SYS_kill, -1, SIGKILL);
+    return syscall(SYS_setresuid, root, root, root) == 0;
+}
+
 [[noreturn]] void exec_child(char* const* argv, char* const* envp, const std::filesystem::path& work_dir,
-                             const process_limits& limits, int user_id, int in_fd, int out_fd, int reply_fd,
-                             pid_t grader, const sigset_t& signal_mask) {
+                             const process_limits& limits, int user_id, bool switch_here, int in_fd,
+                             int out_fd, int reply_fd, pid_t grader, const sigset_t& signal_mask) {
     // Its own session and process group: a timeout kills whatever it forked too, and it has no
     // terminal to type into.
     setsid();
@@ -91,12 +102,7 @@ bool switch_user(int user_id) {
     dup2(reply_fd, grader::reply_fd);
     for (int fd = grader::reply_fd + 1; fd < 1024; ++fd) close(fd);
     if (chdir(work_dir.c_str()) != 0) _exit(126);
-    if (user_id >= 0) {
-        if (!switch_user(user_id)) _exit(126);
-        // Whatever an earlier child left running as this user (one that escaped its process
-        // group): the user is leased to this child alone now.
-        syscall(SYS_kill, -1, SIGKILL);
-    }
+    if (user_id >= 0 && (!kill_leftovers(user_id) || (switch_here && !switch_user(user_id)))) _exit(126);
     // Killed with the grader's thread that started it, even by a SIGKILL, which no handler sees
     // (what the child forked itself lives on, until its limits end it). Set after the change of
     // user, which clears it.
@@ -105,7 +111,8 @@ bool switch_user(int user_id) {
     set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds));
     if (limits.memory_bytes > 0 && !limits.sanitized) set_limit(RLIMIT_AS, limits.memory_bytes);
     // RLIMIT_NPROC counts every process of the user: only a user of the child's own makes it a
-    // limit of the child (for the grader's own user it could be below what its desktop runs).
+    // limit of the child (for the grader's own user it could be below what its desktop runs). A
+    // wrapper that starts as root is not held by it; what it starts as user_id is.
     if (user_id >= 0) set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
     set_limit(RLIMIT_FSIZE, limits.file_bytes);
     set_limit(RLIMIT_CORE, 0);
@@ -172,8 +179,8 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     ++starting;
     const pid_t pid = vfork();
     if (pid == 0)
-        exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, jail.user_id, in_pipe[0],
-                   out_pipe[1], reply_pipe[1], grader, mask);
+        exec_child(argv_pointers.data(), env_pointers.data(), work_dir, limits, jail.user_id,
+                   !jail.wrapper_becomes_user, in_pipe[0], out_pipe[1], reply_pipe[1], grader, mask);
     // vfork returns once the child has called exec (or _exit): its setsid() has happened, and
     // kill(-pid) reaches its group.
     const int vfork_error = errno;

@@ -43,6 +43,10 @@ struct confinement {
     std::vector<std::string> wrapper;  // put before argv: bubblewrap and its options
     int user_id = -1;                  // the uid and gid to run as (the grader is root); -1 keeps ours
     std::shared_ptr<const void> lease; // holds user_id for this child alone while it lives
+    // The wrapper starts as root and becomes user_id itself (bubblewrap, to bind what the child's
+    // user cannot reach, then setpriv); the limits, the work folder and the leftovers' end are
+    // still user_id's.
+    bool wrapper_becomes_user = false;
 };
 
 // Starts `argv` (argv[0] is the program's path) in `work_dir` with `input` on its stdin, in the

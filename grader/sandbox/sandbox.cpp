@@ -3,6 +3,7 @@
 #include "messages/translate.hpp"
 #include "sandbox/child_process.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -40,23 +41,58 @@ std::vector<std::string> system_view() {
         else if (fs::is_directory(top, error))
             args.insert(args.end(), {"--ro-bind", top, top});
     }
-    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"});
+    // /tmp as everywhere (sticky, anyone's): bubblewrap may make it as root for another user.
+    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--perms", "1777", "--tmpfs", "/tmp"});
     return args;
 }
 
-std::vector<std::string> bubblewrap_command(const fs::path& bwrap, const fs::path& work_dir,
+// How bubblewrap starts. As the grader's user when it is not root, or as the child's: in a user
+// namespace of its own, and it binds what that user may reach. As root, with `setpriv`: without a
+// user namespace, binding with root's rights whatever folder the project lies in, and setpriv
+// becomes the child's user just before the program, with no capabilities left to gain back.
+struct bubblewrap {
+    fs::path program;
+    fs::path setpriv; // empty: bubblewrap starts as the child's user (or the grader's)
+};
+
+std::vector<std::string> bubblewrap_command(const bubblewrap& b, int user_id, const fs::path& work_dir,
                                             const std::vector<fs::path>& read_only) {
-    // --unshare-all: no network, its own process tree (a fork loop dies with it), IPC and host
-    // name; --die-with-parent: killing bubblewrap (a timeout) kills everything inside.
-    std::vector<std::string> args{bwrap.string(), "--unshare-all", "--die-with-parent"};
+    // No network, its own process tree (a fork loop dies with it), IPC and host name;
+    // --die-with-parent: killing bubblewrap (a timeout) kills everything inside.
+    std::vector<std::string> args{b.program.string()};
+    if (b.setpriv.empty())
+        args.push_back("--unshare-all");
+    else
+        args.insert(args.end(),
+                    {"--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts", "--unshare-cgroup-try"});
+    args.push_back("--die-with-parent");
     const std::vector<std::string> system = system_view();
     args.insert(args.end(), system.begin(), system.end());
-    for (const fs::path& p : read_only) {
-        const std::string path = fs::absolute(p).lexically_normal().string();
-        args.insert(args.end(), {"--ro-bind", path, path});
+    // The folders above each bound path, made first (mode 0755): bubblewrap 0.8 makes those it
+    // needs 0700, its own user's, which a child of another user could not pass through.
+    std::vector<std::string> made;
+    auto bind = [&](const char* how, const fs::path& p) {
+        const fs::path path = fs::absolute(p).lexically_normal();
+        fs::path above;
+        for (const fs::path& part : path.parent_path()) {
+            above /= part;
+            if (above != above.root_path() &&
+                std::find(made.begin(), made.end(), above.string()) == made.end()) {
+                made.push_back(above.string());
+                args.insert(args.end(), {"--dir", above.string()});
+            }
+        }
+        args.insert(args.end(), {how, path.string(), path.string()});
+        return path.string();
+    };
+    for (const fs::path& p : read_only) bind("--ro-bind", p);
+    const std::string work = bind("--bind", work_dir);
+    args.insert(args.end(), {"--chdir", work, "--"});
+    if (!b.setpriv.empty()) {
+        const std::string id = std::to_string(user_id);
+        args.insert(args.end(), {b.setpriv.string(), "--reuid=" + id, "--regid=" + id, "--clear-groups",
+                                 "--inh-caps=-all", "--bounding-set=-all", "--no-new-privs", "--"});
     }
-    const std::string work = fs::absolute(work_dir).lexically_normal().string();
-    args.insert(args.end(), {"--bind", work, work, "--chdir", work, "--"});
     return args;
 }
 
@@ -96,45 +132,79 @@ std::shared_ptr<const void> lease_user(unsigned first, int& uid) {
 }
 
 struct machine {
-    fs::path bwrap;
+    bubblewrap way;         // way.program empty: bubblewrap is not used
     std::string problem;    // why bubblewrap is not used, when it is not (in the report language)
     bool installed = false; // bwrap is on the PATH
 };
 
-// Tries bubblewrap once, as the children will run it (as another user when we are root).
-machine probe(unsigned first_user_id) {
-    machine m;
-    m.bwrap = find_on_path("bwrap");
-    if (m.bwrap.empty()) {
-        m.problem = tr("bubblewrap is not installed");
-        return m;
-    }
-    m.installed = true;
+// Starts /bin/true in bubblewrap started `way`, as the children will be (as another user when we
+// are root): empty when it ran, else what went wrong, in a line.
+std::string try_bubblewrap(const bubblewrap& way, unsigned first_user_id) {
     // In an empty folder of its own: a child's user is given the folder it runs in, and the system's
     // temporary folder must stay the system's.
     std::string pattern = (fs::temp_directory_path() / "skinning-grader-probe-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) {
-        m.problem = tr("cannot make a folder to try bubblewrap in");
-        m.bwrap.clear();
-        return m;
-    }
+    if (!mkdtemp(pattern.data())) return tr("cannot make a folder to try bubblewrap in");
     const fs::path here = pattern;
     confinement test;
     if (geteuid() == 0) test.lease = lease_user(first_user_id, test.user_id);
-    std::vector<std::string> argv = bubblewrap_command(m.bwrap, here, {});
+    test.wrapper_becomes_user = !way.setpriv.empty();
+    std::vector<std::string> argv = bubblewrap_command(way, test.user_id, here, {});
     argv.push_back("/bin/true");
     process_limits limits;
     limits.wall_seconds = 10;
     const child_outcome outcome = run_child(argv, "", here, limits, {}, test);
     std::error_code ignored;
     fs::remove_all(here, ignored);
-    if (!outcome.started || outcome.exit_code != 0) {
-        std::string first_line = outcome.output.substr(0, outcome.output.find('\n'));
-        m.problem = first_line.empty() ? tr("bubblewrap cannot start here")
-                                       : tr("bubblewrap cannot start here: {0}", {first_line});
-        m.bwrap.clear();
+    if (outcome.started && outcome.exit_code == 0) return {};
+    const std::string first_line = outcome.output.substr(0, outcome.output.find('\n'));
+    return first_line.empty() ? tr("bubblewrap cannot start here")
+                              : tr("bubblewrap cannot start here: {0}", {first_line});
+}
+
+// Tries bubblewrap once. As root, first as root with setpriv; then as the child's user, which is
+// what a container that lets no one mount but in a user namespace of their own allows.
+machine probe(unsigned first_user_id) {
+    machine m;
+    const fs::path bwrap = find_on_path("bwrap");
+    if (bwrap.empty()) {
+        m.problem = tr("bubblewrap is not installed");
+        return m;
+    }
+    m.installed = true;
+    std::vector<bubblewrap> ways;
+    if (const fs::path setpriv = find_on_path("setpriv"); geteuid() == 0 && !setpriv.empty())
+        ways.push_back({bwrap, setpriv});
+    ways.push_back({bwrap, {}});
+    for (const bubblewrap& way : ways) {
+        const std::string problem = try_bubblewrap(way, first_user_id);
+        if (problem.empty()) {
+            m.way = way;
+            m.problem.clear();
+            return m;
+        }
+        if (m.problem.empty()) m.problem = problem; // the first way's: the one meant to work
     }
     return m;
+}
+
+// The first folder on the way to `path` (absolute, normal) that the user `uid`, whose group has
+// the same number and who is in no other, may not pass through, or `path` itself when that user
+// may not read it (a file) or pass through it (a folder); empty when there is none, or when a part
+// is not there (yet).
+fs::path first_closed(const fs::path& path, unsigned uid) {
+    constexpr unsigned read = 4, search = 1;
+    fs::path at;
+    for (const fs::path& part : path) {
+        at /= part;
+        struct stat status {};
+        if (stat(at.c_str(), &status) != 0) return {};
+        unsigned wanted = search;
+        if (at == path && !S_ISDIR(status.st_mode))
+            wanted = (status.st_mode & S_IXUSR) ? read | search : read; // a program is run too
+        const unsigned shift = status.st_uid == uid ? 6 : status.st_gid == uid ? 3 : 0;
+        if (((status.st_mode >> shift) & wanted) != wanted) return at;
+    }
+    return {};
 }
 
 } // namespace
@@ -142,6 +212,7 @@ machine probe(unsigned first_user_id) {
 sandbox::sandbox(const sandbox_settings& settings)
     : own_users_(geteuid() == 0), first_user_id_(settings.first_user_id) {
     if (!settings.bubblewrap) {
+        turned_off_ = true;
         bubblewrap_problem_ = tr("turned off in the config");
         return;
     }
@@ -152,16 +223,50 @@ sandbox::sandbox(const sandbox_settings& settings)
                          tr("{0}; student code runs with the limits alone", {m.problem}).c_str());
         return m;
     }();
-    bubblewrap_ = !found.bwrap.empty();
+    bubblewrap_ = !found.way.program.empty();
     bubblewrap_problem_ = found.problem;
-    bwrap_ = found.bwrap;
+    bwrap_ = found.way.program;
+    setpriv_ = found.way.setpriv;
 }
 
 confinement sandbox::confine(const fs::path& work_dir, const std::vector<fs::path>& read_only) const {
     confinement c;
     if (own_users_) c.lease = lease_user(first_user_id_, c.user_id);
-    if (bubblewrap_) c.wrapper = bubblewrap_command(bwrap_, work_dir, read_only);
+    if (bubblewrap_) {
+        c.wrapper = bubblewrap_command({bwrap_, setpriv_}, c.user_id, work_dir, read_only);
+        c.wrapper_becomes_user = !setpriv_.empty();
+    }
     return c;
+}
+
+std::string sandbox::unreachable(const std::vector<fs::path>& paths) const {
+    if (!own_users_ || !setpriv_.empty()) return {};
+    for (const fs::path& given : paths) {
+        const fs::path path = fs::absolute(given).lexically_normal();
+        std::error_code error;
+        fs::path closed = first_closed(path, first_user_id_);
+        if (const fs::path real = fs::weakly_canonical(path, error); closed.empty() && !error && real != path)
+            closed = first_closed(real, first_user_id_); // the folders a symbolic link leads through
+        if (closed.empty()) continue;
+        struct stat status {};
+        stat(closed.c_str(), &status);
+        char mode[8];
+        std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(status.st_mode & 07777));
+        const std::string change =
+            bubblewrap_ ? tr("let other users in (chmod o+rX), or move it where they may enter")
+            : turned_off_
+                ? tr("let other users in (chmod o+rX), move it where they may enter, or turn bubblewrap on "
+                     "in the config: started as root, it hands the children what they need itself")
+                : tr("let other users in (chmod o+rX), move it where they may enter, or make bubblewrap "
+                     "work here ({0}; it needs setpriv, of util-linux): started as root, it hands the "
+                     "children what they need itself",
+                     {bubblewrap_problem_});
+        return tr("student code runs as uid {0}, which cannot reach {1}: {2} (owner uid {3}, mode {4}) is "
+                  "closed to it; {5}",
+                  {std::to_string(first_user_id_), path.string(), closed.string(),
+                   std::to_string(status.st_uid), mode, change});
+    }
+    return {};
 }
 
 std::vector<std::string> sandbox::protections() const {

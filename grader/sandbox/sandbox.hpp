@@ -4,6 +4,12 @@
 // network, its own process tree, and a file system that shows the system folders and the files
 // the child needs, read-only, and its own working folder, writable. Nothing else: not the
 // reference, not the grader's cache, not the reports, not other students' submissions.
+//
+// As root, bubblewrap starts as root and binds those files with root's rights, so that the project
+// may lie in a folder no other user can enter (root's home, any `mktemp -d` folder); the child
+// becomes its own user inside, just before the program (util-linux's setpriv). Where it cannot
+// (no bubblewrap), the child opens those files with its own user's rights: unreachable() says
+// before grading when it could not.
 
 #include "sandbox/child_process.hpp"
 
@@ -33,11 +39,20 @@ class sandbox {
 
     bool uses_bubblewrap() const { return bubblewrap_; }
 
+    // Which of `paths` (files and folders the children open by name) the children's users cannot
+    // reach, in one sentence that names the folder in the way and what to change; empty when they
+    // can reach them all, or need not (bubblewrap binds them as root; the children run as the
+    // grader's own user). Judged by the folders' owners and modes (not their ACLs); paths not
+    // there yet are not judged.
+    std::string unreachable(const std::vector<std::filesystem::path>& paths) const;
+
   private:
     bool bubblewrap_ = false;
     bool own_users_ = false;
+    bool turned_off_ = false; // by the config
     std::string bubblewrap_problem_;
     std::filesystem::path bwrap_;
+    std::filesystem::path setpriv_; // set: bubblewrap starts as root and setpriv becomes the child's user
     unsigned first_user_id_ = 0;
 };
 

@@ -94,3 +94,14 @@ target_link_libraries(make_hardcoded PRIVATE grader_core reference_stages)
 target_compile_definitions(test_grader_mutants PRIVATE MAKE_HARDCODED_PROGRAM="$<TARGET_FILE:make_hardcoded>"
   GOLDEN_FILE="${CMAKE_BINARY_DIR}/golden/public.golden")
 add_dependencies(test_grader_mutants make_hardcoded)
+
+# Grading as root with the project, its build, the submission, --out and TMPDIR in folders no other
+# user may enter (0700): the reports of a grading elsewhere, and with bubblewrap off one message at
+# the start. Skipped (77) when not root or when unshare --mount is not permitted. The plain build
+# only: it runs the grade program, whose sandbox test_sandbox tests in-process under the sanitizers.
+if(NOT SKINNING_SANITIZE)
+  add_test(NAME grade_in_private_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/grade_in_private_folders.sh
+    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(grade_in_private_folders PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT LC_ALL=C.UTF-8)
+endif()

@@ -186,6 +186,7 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
 bool grade_class(const grade_request& request, const class_listing& listing,
                  const gradebook_settings& gradebook, bool html, const fs::path& out, unsigned jobs,
                  bool force, bool terminal, std::ostream& progress) {
+    check_children_can_reach(request); // once for the class, before anyone's folder is made
     for (const std::string& name : listing.ignored) progress << tr("Not graded: {0}", {name}) << "\n";
     std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too

@@ -19,6 +19,7 @@
 #include <optional>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace grader {
 namespace {
@@ -197,6 +198,33 @@ model_summary check_model(const std::filesystem::path& folder, const std::string
     }
 }
 
+namespace {
+
+void check_children_can_reach(const grade_request& request, const sandbox& box) {
+    const build_recipe& recipe = request.recipe;
+    std::vector<std::filesystem::path> paths{recipe.runner,
+                                             recipe.compiler,
+                                             recipe.reference_library_dir,
+                                             recipe.no_stages_library_dir,
+                                             request.cache_dir,
+                                             request.model_dir,
+                                             recipe.source_dir / "shaders",
+                                             recipe.source_dir / "grader/shaders",
+                                             recipe.source_dir / "reference/skinning.vert"};
+    paths.insert(paths.end(), recipe.include_dirs.begin(), recipe.include_dirs.end());
+    if (request.config.hidden.enabled)
+        for (const std::filesystem::path& m : request.config.hidden.models)
+            paths.push_back(hidden_model_dir(m, recipe.source_dir));
+    std::erase_if(paths, [](const std::filesystem::path& p) { return p.empty() || p.is_relative(); });
+    if (const std::string problem = box.unreachable(paths); !problem.empty()) throw grader_error(problem);
+}
+
+} // namespace
+
+void check_children_can_reach(const grade_request& request) {
+    check_children_can_reach(request, sandbox(request.config.sandbox));
+}
+
 grade_report grade(const grade_request& request) {
     const timed total{"grading in all"};
     const model human = [&] {
@@ -217,6 +245,7 @@ grade_report grade(const grade_request& request) {
     std::filesystem::create_directories(request.cache_dir);
     std::filesystem::permissions(request.cache_dir, std::filesystem::perms(0711));
     remove_abandoned_scratch(request.cache_dir);
+    check_children_can_reach(request, box);
 
     const stages_build build = [&] {
         const timed t{"stages.cpp built or found built"};

@@ -36,6 +36,11 @@ struct grade_request {
 // Throws grader_error when the grader itself cannot run (the reference fails, files are missing).
 grade_report grade(const grade_request& request);
 
+// Throws grader_error, before anything is graded, when the children's users cannot reach what they
+// open by name (the runner, the compiler's headers, the model, the shaders, the cache): the folder
+// in the way and what to change, instead of a "does not compile" for every submission.
+void check_children_can_reach(const grade_request& request);
+
 // Loads the model in `folder` with every check of the loader, so that a bad model stops the grader
 // before any grading; throws grader_error with the loader's message (it names the file and what is
 // wrong). `shown` is how the reports name the folder.

@@ -98,6 +98,19 @@ constexpr translation entries[] = {
     {"{0}: not a folder of the grader's own user",
      "{0}: это не папка пользователя, от которого работает грейдер"},
     {"{0}: cannot make a lock file", "{0}: не удаётся создать файл блокировки"},
+    {"student code runs as uid {0}, which cannot reach {1}: {2} (owner uid {3}, mode {4}) is closed to other "
+     "users. Open it to them (chmod {5} {2}) or move the project, its build and the model where they may "
+     "enter{6}",
+     "код студентов выполняется от имени uid {0}, у которого нет доступа к {1}: {2} (владелец uid {3}, права "
+     "{4}) закрыт для других пользователей. Откройте его для них (chmod {5} {2}) или перенесите проект, его "
+     "сборку и модель в папку, куда они могут войти{6}"},
+    {"; or turn bubblewrap on in the config: started as root, it hands the children what they need itself",
+     "; или включите bubblewrap в конфигурации: запущенный от root, он сам передаёт дочерним процессам всё, "
+     "что им нужно"},
+    {"; or make bubblewrap work here ({0}; as root it needs setpriv, of util-linux): started as root, it "
+     "hands the children what they need itself",
+     "; или добейтесь, чтобы здесь работал bubblewrap ({0}; от root ему нужен setpriv из util-linux): "
+     "запущенный от root, он сам передаёт дочерним процессам всё, что им нужно"},
     {"no user for a child process is free", "нет свободного пользователя для дочернего процесса"},
     {"refused to hand {0} to uid {1}: a shared folder (sticky) or not there",
      "отказано в передаче {0} пользователю uid {1}: общая папка (sticky) или её нет"},

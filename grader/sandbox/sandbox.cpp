@@ -252,19 +252,18 @@ std::string sandbox::unreachable(const std::vector<fs::path>& paths) const {
         stat(closed.c_str(), &status);
         char mode[8];
         std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(status.st_mode & 07777));
-        const std::string change =
-            bubblewrap_ ? tr("let other users in (chmod o+rX), or move it where they may enter")
-            : turned_off_
-                ? tr("let other users in (chmod o+rX), move it where they may enter, or turn bubblewrap on "
-                     "in the config: started as root, it hands the children what they need itself")
-                : tr("let other users in (chmod o+rX), move it where they may enter, or make bubblewrap "
-                     "work here ({0}; it needs setpriv, of util-linux): started as root, it hands the "
-                     "children what they need itself",
-                     {bubblewrap_problem_});
+        const std::string instead =
+            bubblewrap_  ? ""
+            : turned_off_ ? tr("; or turn bubblewrap on in the config: started as root, it hands the children "
+                               "what they need itself")
+                          : tr("; or make bubblewrap work here ({0}; as root it needs setpriv, of util-linux): "
+                               "started as root, it hands the children what they need itself",
+                               {bubblewrap_problem_});
         return tr("student code runs as uid {0}, which cannot reach {1}: {2} (owner uid {3}, mode {4}) is "
-                  "closed to it; {5}",
-                  {std::to_string(first_user_id_), path.string(), closed.string(),
-                   std::to_string(status.st_uid), mode, change});
+                  "closed to other users. Open it to them (chmod {5} {2}) or move the project, its build and "
+                  "the model where they may enter{6}",
+                  {std::to_string(first_user_id_), path.string(), closed.string(), std::to_string(status.st_uid),
+                   mode, S_ISDIR(status.st_mode) ? "o+x" : "o+r", instead});
     }
     return {};
 }

@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -110,6 +112,125 @@ TEST(Sandbox, ChildHasNoNetworkOfOurs) {
     // Not even the loopback device is up inside.
     EXPECT_EQ(confined("grep -q ' lo:' /proc/net/dev && ! grep -q ' eth' /proc/net/dev", work.path).exit_code,
               0);
+}
+
+#define REQUIRE_ROOT()                                                                                       \
+    if (geteuid() != 0) GTEST_SKIP() << "the children change user only when the grader is root"
+
+// Root's home is 0700, so is every mktemp -d folder: a child of another user gets what it is given
+// there all the same (bubblewrap binds it as root), and a working folder there too.
+TEST(Sandbox, ChildReachesWhatItIsGivenInAFolderClosedToOthers) {
+    REQUIRE_ROOT();
+    REQUIRE_BUBBLEWRAP();
+    const folder closed; // 0700, root's
+    fs::create_directories(closed.path / "inner/work");
+    std::ofstream(closed.path / "inner/given.txt") << "given\n";
+    const fs::path work = closed.path / "inner/work";
+    const auto outcome =
+        confined("cat " + (closed.path / "inner/given.txt").string() + " && echo mine > own.txt", work,
+                 {closed.path / "inner/given.txt"});
+    EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
+    EXPECT_EQ(outcome.output, "given\n");
+    EXPECT_TRUE(fs::exists(work / "own.txt"));
+    // The folders above it are made for the child: it passes through them, and sees nothing else.
+    const auto above =
+        confined("ls -A " + closed.path.string() + " && ls -A " + (closed.path / "inner").string(), work,
+                 {closed.path / "inner/given.txt"});
+    EXPECT_EQ(above.exit_code, 0) << above.output;
+    EXPECT_EQ(above.output, "inner\ngiven.txt\nwork\n");
+}
+
+// Bubblewrap makes its folders as root: none that the child may write to may be root's but the
+// devices and a /tmp like every /tmp (sticky), or the child could leave there what root later trusts.
+TEST(Sandbox, NothingTheChildMayWriteIsRoots) {
+    REQUIRE_ROOT();
+    REQUIRE_BUBBLEWRAP();
+    const folder work;
+    const auto outcome = confined(
+        // /dev apart: its devices are bound over plain files, which is what find sees of them.
+        "find / \\( -path /proc -o -path /sys -o -path /dev \\) -prune -o -writable -user 0 ! -type l -print "
+        "2>/dev/null; find /dev -writable -user 0 -type d; stat -c %a /tmp /dev/shm; id -u; stat -c %u .",
+        work.path);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+    std::istringstream lines(outcome.output);
+    std::string writable, writable_in_dev, tmp_mode, shm_mode, uid, owner;
+    for (std::string* line : {&writable, &writable_in_dev, &tmp_mode, &shm_mode, &uid, &owner})
+        std::getline(lines, *line);
+    EXPECT_EQ(writable, "/tmp") << outcome.output;
+    EXPECT_EQ(writable_in_dev, "/dev/shm") << outcome.output;
+    EXPECT_EQ(tmp_mode, "1777") << outcome.output;
+    EXPECT_EQ(shm_mode, "1777") << outcome.output;
+    EXPECT_EQ(owner, uid) << "the working folder is not the child's";
+    EXPECT_NE(uid, "0");
+}
+
+// Without bubblewrap the child opens what it needs with its own user's rights: before grading the
+// sandbox names the folder in its way, and what to change.
+TEST(Sandbox, NamesTheFolderTheChildsUserCannotPass) {
+    REQUIRE_ROOT();
+    const grader::sandbox open_box(grader::sandbox_settings{.bubblewrap = false});
+    const folder closed, open;
+    fs::permissions(open.path, fs::perms(0755));
+    for (const folder* f : {&closed, &open}) {
+        fs::create_directories(f->path / "inner");
+        std::ofstream(f->path / "inner/file.txt") << "x\n";
+    }
+    const std::string problem =
+        open_box.unreachable({open.path / "inner/file.txt", closed.path / "inner/file.txt"});
+    EXPECT_NE(problem.find("cannot reach " + (closed.path / "inner/file.txt").string() + ": " +
+                           closed.path.string() + " (owner uid 0, mode 0700)"),
+              std::string::npos)
+        << problem;
+    EXPECT_NE(problem.find("chmod o+x " + closed.path.string()), std::string::npos) << problem;
+    EXPECT_NE(problem.find("turn bubblewrap on"), std::string::npos) << problem;
+    EXPECT_EQ(open_box.unreachable({open.path / "inner/file.txt", open.path / "missing"}), "");
+    // A file that others may not read is named itself.
+    fs::permissions(open.path / "inner/file.txt", fs::perms(0600));
+    EXPECT_NE(open_box.unreachable({open.path / "inner/file.txt"}).find("chmod o+r"), std::string::npos);
+    // Bubblewrap started as root binds it for the child: nothing to say.
+    if (box().uses_bubblewrap() && confined("id -u", closed.path).exit_code == 0) {
+        EXPECT_EQ(box().unreachable({closed.path / "inner/file.txt"}), "");
+    }
+}
+
+// What an earlier child of the same user left running outside its process group ends when the
+// next child of that user starts; nothing of root's does (kill(-1) as root would end them all).
+TEST(Sandbox, LeftoversOfTheChildsUserEndButNothingOfRoots) {
+    REQUIRE_ROOT();
+    const folder work;
+    const grader::confinement jail = box().confine(work.path, {});
+    grader::confinement direct = jail; // the same user, outside bubblewrap, whose process tree would end it
+    direct.wrapper.clear();
+    direct.wrapper_becomes_user = false;
+    const pid_t roots = fork();
+    if (roots == 0) {
+        execl("/bin/sleep", "sleep", "31", static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    ASSERT_GT(roots, 0);
+    grader::process_limits limits;
+    limits.wall_seconds = 20;
+    // Waits until the leftover is in a session of its own, past the kill of its group.
+    grader::run_child({"/bin/sh", "-c",
+                       "setsid sh -c ': > started; exec sleep 32' </dev/null >/dev/null 2>&1 3>&- & "
+                       "while [ ! -e started ]; do sleep 0.01; done"},
+                      "", work.path, limits, {}, direct);
+    const std::string uid = std::to_string(jail.user_id);
+    auto left = [&] {
+        return grader::run_child({"/bin/sh", "-c", "pgrep -u " + uid + " -f 'slee[p] 32' || true"}, "", "/",
+                                 {})
+            .output;
+    };
+    EXPECT_NE(left(), "") << "the leftover did not start: nothing to test";
+    const auto next = grader::run_child({"/bin/true"}, "", work.path, limits, {}, jail);
+    EXPECT_EQ(next.exit_code, 0) << next.output;
+    std::string still;
+    for (int i = 0; i < 50 && !(still = left()).empty(); ++i) usleep(100000);
+    EXPECT_EQ(still, "") << "left running as uid " << uid;
+    int status = 0;
+    EXPECT_EQ(waitpid(roots, &status, WNOHANG), 0) << "root's process was killed";
+    kill(roots, SIGKILL);
+    waitpid(roots, &status, 0);
 }
 
 // The shell gives up when fork fails (the process limit) or is killed at the wall clock: either

@@ -41,8 +41,10 @@ std::vector<std::string> system_view() {
         else if (fs::is_directory(top, error))
             args.insert(args.end(), {"--ro-bind", top, top});
     }
-    // /tmp as everywhere (sticky, anyone's): bubblewrap may make it as root for another user.
-    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--perms", "1777", "--tmpfs", "/tmp"});
+    // /tmp and /dev/shm as everywhere (sticky, anyone's): bubblewrap may make them as root for
+    // another user.
+    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--perms", "1777", "--tmpfs", "/dev/shm",
+                             "--perms", "1777", "--tmpfs", "/tmp"});
     return args;
 }
 
@@ -63,8 +65,8 @@ std::vector<std::string> bubblewrap_command(const bubblewrap& b, int user_id, co
     if (b.setpriv.empty())
         args.push_back("--unshare-all");
     else
-        args.insert(args.end(),
-                    {"--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts", "--unshare-cgroup-try"});
+        args.insert(args.end(), {"--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts",
+                                 "--unshare-cgroup-try"});
     args.push_back("--die-with-parent");
     const std::vector<std::string> system = system_view();
     args.insert(args.end(), system.begin(), system.end());
@@ -253,17 +255,18 @@ std::string sandbox::unreachable(const std::vector<fs::path>& paths) const {
         char mode[8];
         std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(status.st_mode & 07777));
         const std::string instead =
-            bubblewrap_  ? ""
-            : turned_off_ ? tr("; or turn bubblewrap on in the config: started as root, it hands the children "
-                               "what they need itself")
-                          : tr("; or make bubblewrap work here ({0}; as root it needs setpriv, of util-linux): "
-                               "started as root, it hands the children what they need itself",
-                               {bubblewrap_problem_});
+            bubblewrap_ ? ""
+            : turned_off_
+                ? tr("; or turn bubblewrap on in the config: started as root, it hands the children "
+                     "what they need itself")
+                : tr("; or make bubblewrap work here ({0}; as root it needs setpriv, of util-linux): "
+                     "started as root, it hands the children what they need itself",
+                     {bubblewrap_problem_});
         return tr("student code runs as uid {0}, which cannot reach {1}: {2} (owner uid {3}, mode {4}) is "
                   "closed to other users. Open it to them (chmod {5} {2}) or move the project, its build and "
                   "the model where they may enter{6}",
-                  {std::to_string(first_user_id_), path.string(), closed.string(), std::to_string(status.st_uid),
-                   mode, S_ISDIR(status.st_mode) ? "o+x" : "o+r", instead});
+                  {std::to_string(first_user_id_), path.string(), closed.string(),
+                   std::to_string(status.st_uid), mode, S_ISDIR(status.st_mode) ? "o+x" : "o+r", instead});
     }
     return {};
 }

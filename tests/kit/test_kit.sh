@@ -94,8 +94,9 @@ echo "== unpack into $unpacked, build and run the commands a student is given"
 # Gradescope's setup.sh on this build instead of building a second time.
 mkdir -p "$unpacked/autograder/source"
 tar -C "$unpacked/autograder/source" -xzf "$archive"
-# The grader, when run as root, starts its children as other users: they must reach the kit.
-chmod a+rx "$unpacked"
+# Left 0700, as mktemp -d made it (and as root's home is): the grader, run as root, must grade a kit
+# that other users, its children's, cannot enter.
+[ "$(stat -c %a "$unpacked")" = 700 ] || fail "$unpacked is not 0700: the kit would not be tested there"
 student_kit=$unpacked/autograder/source/skinning-kit
 bash "$source_dir/tests/handout_commands.sh" "$student_kit" "$unpacked/logs"
 

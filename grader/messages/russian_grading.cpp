@@ -104,6 +104,10 @@ constexpr translation entries[] = {
      "код студентов выполняется от имени uid {0}, у которого нет доступа к {1}: {2} (владелец uid {3}, права "
      "{4}) закрыт для других пользователей. Откройте его для них (chmod {5} {2}) или перенесите проект, его "
      "сборку и модель в папку, куда они могут войти{6}"},
+    {"; or let bubblewrap start as root, which needs setpriv, of util-linux, and a machine that lets root "
+     "mount: it hands the children what they need itself",
+     "; или дайте bubblewrap запускаться от root (для этого нужен setpriv из util-linux и машина, где root "
+     "может монтировать): тогда он сам передаёт дочерним процессам всё, что им нужно"},
     {"; or turn bubblewrap on in the config: started as root, it hands the children what they need itself",
      "; или включите bubblewrap в конфигурации: запущенный от root, он сам передаёт дочерним процессам всё, "
      "что им нужно"},

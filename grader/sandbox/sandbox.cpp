@@ -255,7 +255,8 @@ std::string sandbox::unreachable(const std::vector<fs::path>& paths) const {
         char mode[8];
         std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(status.st_mode & 07777));
         const std::string instead =
-            bubblewrap_ ? ""
+            bubblewrap_ ? tr("; or let bubblewrap start as root, which needs setpriv, of util-linux, and a "
+                             "machine that lets root mount: it hands the children what they need itself")
             : turned_off_
                 ? tr("; or turn bubblewrap on in the config: started as root, it hands the children "
                      "what they need itself")

@@ -38,6 +38,13 @@ case $build/ in
 esac
 
 private=$(mktemp -d "${TMPDIR:-/tmp}/skinning-private.XXXXXX") # 0700, like any mktemp -d folder
+case $private/ in
+"$hidden"/*)
+  rmdir "$private"
+  echo "skipped: TMPDIR lies in $hidden, which the test hides"
+  exit 77
+  ;;
+esac
 trap 'echo "grade_in_private_folders: failed; left for a look: $private"' EXIT
 fail() {
   echo "grade_in_private_folders: $*"
@@ -65,17 +72,18 @@ EOF
 }
 
 # hidden COMMAND...: runs COMMAND with the project's parent folder closed to everyone but root.
+# Without the image service, which would outlive the command in its mount namespace.
 hidden() {
-  unshare --mount --propagation private bash -c '
+  mkdir -p "$private/keep"
+  GRADER_IMAGE_SERVICE=off unshare --mount --propagation private bash -c '
     set -e
-    hidden=$1 project=$2
-    shift 2
-    keep=$(mktemp -d)
+    hidden=$1 project=$2 keep=$3
+    shift 3
     mount --rbind "$project" "$keep"
     mount -t tmpfs -o mode=0700 tmpfs "$hidden"
     mkdir -p "$project"
     mount --rbind "$keep" "$project"
-    exec "$@"' hidden "$hidden" "$source_dir" "$@"
+    exec "$@"' hidden "$hidden" "$source_dir" "$private/keep" "$@"
 }
 
 # The report without what names where it was made.
@@ -98,7 +106,7 @@ for mutant in - parent_on_wrong_side; do
   submission "$name-usual" "$mutant"
   submission "$name-private" "$mutant"
   status=0
-  "$grade" --no-hidden "$private/$name-usual" --out "$private/$name-usual-report" >"$private/$name-usual.log" 2>&1 ||
+  GRADER_IMAGE_SERVICE=off "$grade" --no-hidden "$private/$name-usual" --out "$private/$name-usual-report" >"$private/$name-usual.log" 2>&1 ||
     status=$?
   [ $status -le 1 ] || { cat "$private/$name-usual.log"; fail "$name: grading as usual failed (exit code $status)"; }
   status_private=0

@@ -98,6 +98,28 @@ TEST(ImageService, ComparesTheImagesOfLaterGradingsAlike) {
     if (!HasFailure()) fs::remove_all(g.dir);
 }
 
+// The default --out (grade-report) is relative to where the student runs grade; the service runs
+// elsewhere, and must still write the images there.
+TEST(ImageService, ComparesForAGradingWhoseOutIsRelative) {
+    const grading g("relative");
+    const auto first = g.run("first");
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    const auto relative = test_support::run_program("cd " + quoted(g.dir.string()) +
+                                                    " && env GRADER_TIMING=1 " + quoted(GRADE_PROGRAM) +
+                                                    " --no-hidden submission --out relative --no-colour");
+    ASSERT_EQ(relative.exit_code, 0) << relative.output;
+    EXPECT_NE(relative.output.find("images: compared by the image service\n"), std::string::npos)
+        << relative.output;
+    int images = 0;
+    for (const auto& entry : fs::directory_iterator(g.dir / "first/images")) {
+        const fs::path name = entry.path().filename();
+        EXPECT_EQ(read_file(g.dir / "relative/images" / name), read_file(entry.path())) << name;
+        ++images;
+    }
+    EXPECT_EQ(images, images_per_grading());
+    if (!HasFailure()) fs::remove_all(g.dir);
+}
+
 TEST(ImageService, AProcessThatTookItsNameGetsNoFrames) {
     const grading g("impostor");
     for (pid_t pid : running_services()) kill(pid, SIGKILL);

@@ -149,7 +149,12 @@ int compare_frame_by_service(const unsigned char* student_rgba, const unsigned c
         fd = connect_to_service();
     }
     if (fd >= 0) {
-        const char* paths[3] = {student_png, reference_png, diff_png};
+        // The service runs in a folder of its own: a relative path (the default --out grade-report)
+        // would name a file there.
+        const std::string absolute[3] = {std::filesystem::absolute(student_png).string(),
+                                         std::filesystem::absolute(reference_png).string(),
+                                         std::filesystem::absolute(diff_png).string()};
+        const char* paths[3] = {absolute[0].c_str(), absolute[1].c_str(), absolute[2].c_str()};
         request_header request{request_magic,
                                width,
                                height,

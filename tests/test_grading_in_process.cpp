@@ -17,10 +17,17 @@
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test_support::read_file;
 
 const fs::path source_dir = SKINNING_SOURCE_DIR;
 
-grader::grade_report grade_folder(const fs::path& folder, const fs::path& out) {
+// The two files in a folder of their own, graded; the folder goes with the grading.
+grader::grade_report grade_files(const std::string& stages, const std::string& shader) {
+    const test_support::temp_folder dir("skinning-in-process");
+    const fs::path folder = dir.path / "submission", out = dir.path / "out";
+    fs::create_directories(folder);
+    std::ofstream(folder / "stages.cpp", std::ios::binary) << stages;
+    std::ofstream(folder / "skinning.vert", std::ios::binary) << shader;
     grader::grade_request request;
     request.recipe = grader::load_recipe(GRADER_RECIPE);
     request.model_dir = source_dir / "assets/human";
@@ -38,22 +45,16 @@ const grader::check_result& check(const grader::grade_report& report, const std:
 }
 
 TEST(InProcessGrading, TheReferencePassesEveryCheck) {
-    const test_support::temp_folder dir("skinning-in-process");
-    fs::create_directories(dir.path / "submission");
-    fs::copy_file(source_dir / "reference/stages.cpp", dir.path / "submission/stages.cpp");
-    fs::copy_file(source_dir / "reference/skinning.vert", dir.path / "submission/skinning.vert");
-    const grader::grade_report report = grade_folder(dir.path / "submission", dir.path / "out");
+    const grader::grade_report report = grade_files(read_file(source_dir / "reference/stages.cpp"),
+                                                    read_file(source_dir / "reference/skinning.vert"));
     ASSERT_FALSE(report.checks.empty());
     for (const grader::check_result& c : report.checks)
         EXPECT_EQ(c.outcome, grader::verdict::pass) << c.id << ": " << c.diagnosis;
 }
 
 TEST(InProcessGrading, TheSkeletonIsNotImplementedAnywhere) {
-    const test_support::temp_folder dir("skinning-in-process");
-    fs::create_directories(dir.path / "submission");
-    fs::copy_file(source_dir / "student/stages.cpp", dir.path / "submission/stages.cpp");
-    fs::copy_file(source_dir / "shaders/skinning.vert", dir.path / "submission/skinning.vert");
-    const grader::grade_report report = grade_folder(dir.path / "submission", dir.path / "out");
+    const grader::grade_report report = grade_files(read_file(source_dir / "student/stages.cpp"),
+                                                    read_file(source_dir / "shaders/skinning.vert"));
     for (const grader::check_result& c : report.checks) {
         EXPECT_NE(c.outcome, grader::verdict::pass) << c.id;
         EXPECT_NE(c.diagnosis.find("not implemented yet"), std::string::npos) << c.id << ": " << c.diagnosis;
@@ -63,7 +64,7 @@ TEST(InProcessGrading, TheSkeletonIsNotImplementedAnywhere) {
 // The first plain mistake of each stage in the corpus (no config, nothing it needs of the machine):
 // each stage's mistake search runs, and names it as the plain build's test of the program does.
 std::vector<std::string> one_mistake_per_stage() {
-    const json cases = json::parse(test_support::read_file(source_dir / "tests/submissions/mutants.json"));
+    const json cases = json::parse(read_file(source_dir / "tests/submissions/mutants.json"));
     std::vector<std::string> names;
     for (const char* stage : {"stage1", "stage2", "stage3", "stage4", "stage5"})
         for (const json& c : cases["mutants"])
@@ -78,16 +79,14 @@ std::vector<std::string> one_mistake_per_stage() {
 class InProcessMistake : public testing::TestWithParam<std::string> {};
 
 TEST_P(InProcessMistake, FailsItsStageWithItsDiagnosis) {
-    const json cases = json::parse(test_support::read_file(source_dir / "tests/submissions/mutants.json"));
+    const json cases = json::parse(read_file(source_dir / "tests/submissions/mutants.json"));
     json c;
     for (const json& m : cases["mutants"])
         if (m["name"] == GetParam()) c = m;
     const test_support::edited_files edited = test_support::apply_edits(c, source_dir);
     ASSERT_TRUE(edited.problems.empty()) << edited.problems.front();
-    const test_support::temp_folder dir("skinning-in-process");
-    fs::create_directories(dir.path / "submission");
-    for (const auto& [name, text] : edited.files) std::ofstream(dir.path / "submission" / name) << text;
-    const grader::grade_report report = grade_folder(dir.path / "submission", dir.path / "out");
+    const grader::grade_report report =
+        grade_files(edited.files.at("stages.cpp"), edited.files.at("skinning.vert"));
     const grader::check_result& failed = check(report, c["stage"]);
     EXPECT_EQ(failed.outcome, grader::verdict::fail) << failed.diagnosis;
     EXPECT_NE(failed.diagnosis.find(c["diagnosis"].get<std::string>()), std::string::npos)

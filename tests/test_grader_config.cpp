@@ -184,9 +184,12 @@ TEST(GraderConfig, TakesNumbersThatFitAsTheyAre) {
 // target with large inputs): each section held a copy of its JSON, and nlohmann_json copies (and
 // dumps, for the message) recursively. Its parser and destructor do not recurse.
 TEST(GraderConfig, RefusesDeeplyNestedValues) {
-    const std::size_t depth = 1'000'000;
-    const std::string deep = std::string(depth, '[') + std::string(depth, ']');
-    EXPECT_NE(error_of(deep).find(": expected an object"), std::string::npos);
+    // Deep enough that any recursion over it (a copy, a dump) overflows the stack: a million for the
+    // whole document; a quarter of that under each key, where the same code reads it (and a fifth of
+    // the time, which the sanitizer build notices).
+    const auto nested = [](std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); };
+    EXPECT_NE(error_of(nested(1'000'000)).find(": expected an object"), std::string::npos);
+    const std::string deep = nested(250'000);
     EXPECT_NE(error_of(R"({"points": )" + deep + "}").find(": points: expected an object"),
               std::string::npos);
     EXPECT_NE(error_of(R"({"times": )" + deep + "}").find(": times[0]: expected a number, got array"),

@@ -655,12 +655,20 @@ TEST(Grading, TheSameSubmissionGivesIdenticalReports) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// As root without bubblewrap, children run as another user and open the project themselves: from
+// a folder that user cannot enter (a clone in root's home), the grader says so at the start and
+// grades nothing (grade_in_private_folders tests that). What else would be tested here cannot be.
+bool closed_to_children(const std::string& output) {
+    return output.find("which cannot reach") != std::string::npos;
+}
+
 // Where bubblewrap is off or cannot start, the grader still grades, says so once, and the report
 // records what was in force instead.
 TEST(Sandbox, TurnedOffInTheConfigIsRecordedInTheReport) {
     const fs::path dir = fresh_dir("no-bubblewrap");
     const graded g = grade(make_submission(find("correct", "reference_as_is"), dir), dir,
                            json{{"sandbox", {{"bubblewrap", false}}}});
+    if (g.exit_code == 3 && closed_to_children(g.output)) GTEST_SKIP() << g.output;
     EXPECT_EQ(g.exit_code, 0) << g.output;
     EXPECT_EQ(g.report["protections"].back(), "no bubblewrap (turned off in the config)") << g.output;
     if (!HasFailure()) fs::remove_all(dir);
@@ -677,6 +685,7 @@ TEST(Sandbox, BubblewrapThatCannotStartIsNamedOnceAndGradingGoesOn) {
     const auto r = test_support::run_program(
         "PATH=" + quoted((dir / "bin").string()) + ":\"$PATH\" " + quoted(GRADE_PROGRAM) + " --no-hidden " +
         quoted(folder.string()) + " --no-colour --out " + quoted((dir / "report").string()));
+    if (r.exit_code == 3 && closed_to_children(r.output)) GTEST_SKIP() << r.output;
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const std::string said =
         "grade: bubblewrap cannot start here: bwrap: No permissions to create new namespace; "

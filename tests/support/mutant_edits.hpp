@@ -22,9 +22,11 @@ inline edited_files apply_edits(const nlohmann::json& c, const std::filesystem::
     edited_files result;
     result.files = {{"stages.cpp", read_file(source_dir / "reference/stages.cpp")},
                     {"skinning.vert", read_file(source_dir / "reference/skinning.vert")}};
-    for (const auto& [name, text] : c.value("replace", nlohmann::json::object()).items())
-        result.files.at(name) = text.get<std::string>();
-    for (const nlohmann::json& edit : c.value("edits", nlohmann::json::array())) {
+    // Kept alive while iterated: items() of a temporary would dangle.
+    const nlohmann::json replaced = c.value("replace", nlohmann::json::object());
+    const nlohmann::json edits = c.value("edits", nlohmann::json::array());
+    for (const auto& [name, text] : replaced.items()) result.files.at(name) = text.get<std::string>();
+    for (const nlohmann::json& edit : edits) {
         std::string& text = result.files.at(edit["file"].get<std::string>());
         const std::string from = edit["from"], to = edit["to"];
         const auto at = text.find(from);

@@ -67,6 +67,10 @@ TEST_F(Build, MessagesAndRefusalsAreAsWithoutIt) {
     EXPECT_FALSE(broken.ok);
     EXPECT_NE(broken.log.find("stages.cpp:3:14: error"), std::string::npos) << broken.log;
     const fs::path reference = fs::path(SKINNING_SOURCE_DIR) / "reference/stages.cpp";
+    // As root without bubblewrap the compiler opens the framework as the child's user: not from a
+    // folder that user cannot enter, where the grader refuses before grading (test_sandbox).
+    if (const std::string closed = open_box_.unreachable({SKINNING_SOURCE_DIR}); !closed.empty())
+        GTEST_SKIP() << closed;
     const grader::stages_build foreign =
         build("foreign", "#include \"stages.hpp\"\n#include \"" + reference.string() + "\"\n", open_box_);
     EXPECT_FALSE(foreign.ok);

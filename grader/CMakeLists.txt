@@ -127,6 +127,19 @@ add_library(grader_core STATIC
   submission/submission.cpp
 )
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The mistake models' code computes the stages' answers (checks/mistake_models.hpp): the instructor's
+# grader links it; the student kit leaves instructor_only/ out, and its grader takes their answers
+# from the golden data.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/instructor_only/mistake_models.cpp)
+  target_sources(grader_core PRIVATE
+    instructor_only/blend_ways.cpp
+    instructor_only/composition_ways.cpp
+    instructor_only/easing_ways.cpp
+    instructor_only/mistake_models.cpp
+  )
+else()
+  target_sources(grader_core PRIVATE checks/no_mistake_models.cpp)
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 # skinning_gl for reading shaders and writing images; the stage functions are never linked here.
 target_link_libraries(grader_core PUBLIC grader_report_model skinning_gl nlohmann_json::nlohmann_json

@@ -30,6 +30,7 @@ const std::vector<std::string> grader_layers = {
     "images",     // comparing frames
     "checks",     // the six checks
     "golden",     // the reference's answers for public mode
+    "instructor_only", // the mistake models' code: the stages' answers, left out of the student kit
     "intake",     // what a class folder holds
     "report",     // the report writers
     "grading",    // one submission, its hidden checks, a class: the top

@@ -3,6 +3,7 @@
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
+#include "checks/mistake_models.hpp"
 #include "messages/translate.hpp"
 #include "runner/wire.hpp"
 
@@ -52,54 +53,27 @@ struct composition_rule {
     std::size_t parent = 0, rotation = 0, scale = 0, translation = 0;
 };
 
-bone_pose combine(const bone_pose& a, const bone_pose& b, const composition_rule& rule) {
-    bone_pose r;
-    r.rotation = rule.rotation == 0   ? a.rotation * b.rotation
-                 : rule.rotation == 1 ? b.rotation * a.rotation
-                                      : b.rotation;
-    r.scale = rule.scale == 0 ? a.scale * b.scale : rule.scale == 1 ? b.scale : 1.f;
-    switch (rule.translation) {
-    case 0:
-        r.translation = a.scale * (a.rotation * b.translation) + a.translation;
-        break;
-    case 1:
-        r.translation = a.rotation * b.translation + a.translation;
-        break;
-    case 2:
-        r.translation = a.scale * b.translation + a.translation;
-        break;
-    case 3:
-        r.translation = b.translation + a.translation;
-        break;
-    case 4:
-        r.translation = a.scale * (a.rotation * b.translation);
-        break;
-    case 5:
-        r.translation = b.translation;
-        break;
-    default:
-        r.translation = b.scale * (b.rotation * a.translation) + b.translation;
-        break;
-    }
-    return r;
-}
+// Every way's composition of the diagnosis poses, as the mistake models sent it
+// (composition_ways in checks/mistake_models.hpp): rotation and scale by (parent, rotation, scale),
+// translation by the whole rule, each then by pose and bone.
+struct composition_table {
+    std::size_t poses = 0, bones = 0;
+    std::vector<glm::quat> rotation;
+    std::vector<float> scale;
+    std::vector<glm::vec3> translation;
 
-globals compose_by(const std::vector<bone>& bones, const pose& local, const composition_rule& rule) {
-    globals g(bones.size());
-    for (std::size_t i = 0; i < bones.size(); ++i) {
-        bone_pose own = local[i];
-        if (rule.scale == 2) own.scale = 1.f;
-        const int parent = bones[i].parent_id;
-        if (parent < 0) {
-            g[i] = rule.parent == 3 ? bone_pose{} : own;
-            continue;
+    globals composed(const composition_rule& r, std::size_t pose) const {
+        const std::size_t linear = (r.parent * rotation_way_count + r.rotation) * scale_way_count + r.scale,
+                          whole = linear * translation_way_count + r.translation;
+        globals g(bones);
+        for (std::size_t b = 0; b < bones; ++b) {
+            const std::size_t at = pose * bones + b;
+            g[b] = {rotation[linear * poses * bones + at], scale[linear * poses * bones + at],
+                    translation[whole * poses * bones + at]};
         }
-        bone_pose up = rule.parent == 1 ? local[parent] : rule.parent == 2 ? g[i - 1] : g[parent];
-        if (rule.scale == 2) up.scale = 1.f;
-        g[i] = combine(up, own, rule);
+        return g;
     }
-    return g;
-}
+};
 
 // Names the rule's wrong parts; the mistakes with a name of their own first.
 std::string rule_text(const composition_rule& r) {
@@ -118,7 +92,7 @@ std::string rule_text(const composition_rule& r) {
 
 // The wrong rule that gives the student's results for every pose, if one does; the one with
 // the fewest wrong parts.
-std::string composition_diagnosis(const std::vector<bone>& bones, const std::vector<pose>& poses,
+std::string composition_diagnosis(const composition_table& table, const std::vector<std::size_t>& sample,
                                   const std::vector<globals>& got, float tolerance) {
     std::string best;
     int fewest = 5;
@@ -132,8 +106,8 @@ std::string composition_diagnosis(const std::vector<bone>& bones, const std::vec
                     if (wrong == 0 || wrong >= fewest) continue;
                     const composition_rule rule{p, r, s, t};
                     bool fits = true;
-                    for (std::size_t k = 0; k < poses.size() && fits; ++k)
-                        fits = largest_difference(compose_by(bones, poses[k], rule), got[k]) <= tolerance;
+                    for (std::size_t j = 0; j < sample.size() && fits; ++j)
+                        fits = largest_difference(table.composed(rule, j), got[sample[j]]) <= tolerance;
                     if (fits) best = rule_text(rule), fewest = wrong;
                 }
     return best;
@@ -162,12 +136,12 @@ bool all_identity(const std::vector<globals>& got) {
 }
 
 // The same result whatever the pose: the student composes one fixed pose, not the one given.
-std::string fixed_pose_diagnosis(const std::vector<globals>& got, const std::vector<pose>& poses,
-                                 const std::vector<bone>& bones, float tolerance) {
+std::string fixed_pose_diagnosis(const std::vector<globals>& got, const std::vector<globals>& right,
+                                 float tolerance) {
     for (std::size_t k = 1; k < got.size(); ++k)
         if (largest_difference(got[k], got[0]) > tolerance) return {};
-    for (std::size_t k = 0; k < poses.size(); ++k)
-        if (largest_difference(got[0], compose_by(bones, poses[k], {})) <= tolerance)
+    for (std::size_t k = 0; k < right.size(); ++k)
+        if (largest_difference(got[0], right[k]) <= tolerance)
             return tr("always uses poses[{0}]: compose the pose passed in as `pose` instead",
                       {std::to_string(k)});
     return tr("gives the same transforms whatever pose it is given: compose the pose passed in as `pose`");
@@ -178,6 +152,33 @@ std::string compose_request(const std::vector<pose>& poses) {
     request.u32(static_cast<std::uint32_t>(poses.size()));
     for (const pose& p : poses) put_bone_poses(request, p);
     return request.data();
+}
+
+// The poses a wrong way of composing is looked for in: the model's first and two random ones (the
+// random ones scale some bones). The mistake models' outputs for these only are in the golden data.
+std::vector<std::size_t> diagnosis_poses(const grading_context& context, std::size_t count) {
+    std::vector<std::size_t> sample{0};
+    for (std::size_t k = context.human.poses.size(); k < count && sample.size() < 3; ++k) sample.push_back(k);
+    return sample;
+}
+
+composition_table ask_compositions(const grading_context& context, const std::vector<pose>& poses,
+                                   const std::vector<std::size_t>& sample) {
+    std::vector<pose> asked;
+    for (std::size_t k : sample) asked.push_back(poses[k]);
+    const task_reply reply = context.reference.run(composition_ways, compose_request(asked));
+    if (!reply.ok) throw grader_error(tr("the grader's mistake models failed: {0}", {reply.problem}));
+    wire_reader in(reply.payload);
+    composition_table table;
+    table.poses = in.u32(), table.bones = in.u32();
+    const std::size_t linear = parent_source_count * rotation_way_count * scale_way_count,
+                      each = table.poses * table.bones;
+    if (table.poses != asked.size() || table.bones != context.human.bones.size())
+        throw wire_error("wrong counts in the mistake models' reply");
+    for (std::size_t i = 0; i < linear * each; ++i) table.rotation.push_back(in.quat_wxyz()), table.scale.push_back(in.f32());
+    for (std::size_t i = 0; i < linear * translation_way_count * each; ++i) table.translation.push_back(in.vec3());
+    in.expect_end();
+    return table;
 }
 
 // Each bone's largest difference over the poses, where the student sent one transform per bone.
@@ -215,6 +216,9 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
     check_result result = start_check(context, "stage1", tr("Stage 1. Static pose"));
     const std::vector<pose> poses = test_poses(context);
     const std::string request = compose_request(poses);
+    const std::vector<std::size_t> sample = diagnosis_poses(context, poses.size());
+    // Asked whatever the student did, so that grading the reference records the answers.
+    const composition_table ways = ask_compositions(context, poses, sample);
     const task_reply reply = context.student.run(task::compose, request);
     if (!reply.ok) return errored(result, reply);
     std::vector<globals> got;
@@ -256,8 +260,8 @@ check_result check_stage1(const grading_context& context, const std::vector<glob
                 tr("bone {0} holds a number that is not finite (NaN or infinity): look for a division "
                    "by zero, or a sqrt or acos of a value out of range",
                    {std::to_string(bone)});
-        if (diagnosis.empty()) diagnosis = fixed_pose_diagnosis(got, poses, bones, tolerance);
-        if (diagnosis.empty()) diagnosis = composition_diagnosis(bones, poses, got, tolerance);
+        if (diagnosis.empty()) diagnosis = fixed_pose_diagnosis(got, reference_globals, tolerance);
+        if (diagnosis.empty()) diagnosis = composition_diagnosis(ways, sample, got, tolerance);
         if (diagnosis.empty()) diagnosis = tr("the composed transforms differ from the reference's");
         result.worst = worst_bones(context, reference_globals, got);
         return failed(result, verdict::fail, diagnosis, details);

@@ -4,6 +4,7 @@
 
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
+#include "checks/mistake_models.hpp"
 #include "checks/timing.hpp"
 #include "messages/translate.hpp"
 #include "runner/wire.hpp"
@@ -164,57 +165,69 @@ std::vector<interpolation_case> interpolation_cases(const grading_context& conte
     return cases;
 }
 
-// One way of blending one part of the transform, right or wrong.
-template <class T> struct way {
-    std::string name; // how the report says it, in the report's language; empty for the right way
-    std::function<T(const T& a, const T& b, float t)> blend;
-};
-
-glm::quat slerp_long_way(const glm::quat& a, const glm::quat& b, float t) {
-    const float angle = std::acos(std::clamp(glm::dot(a, b), -1.f, 1.f));
-    if (std::sin(angle) < 1e-4f) return a;
-    return (std::sin((1 - t) * angle) * a + std::sin(t * angle) * b) / std::sin(angle);
-}
-
-// Made afresh on each call, so that the names are in the report's language of the moment.
-std::vector<way<glm::quat>> rotation_ways() {
+// The ways of blending each part that the mistake models try (blend_ways in
+// checks/mistake_models.hpp), by what the report says of each, in the report's language of the
+// moment; empty for the right way, the first.
+std::vector<std::string> rotation_ways() {
     return {
-        {"", [](const glm::quat& a, const glm::quat& b, float t) { return glm::slerp(a, b, t); }},
-        {tr("lerped without normalising: use glm::slerp (a lerped quaternion is not a rotation)"),
-         [](const glm::quat& a, const glm::quat& b, float t) { return a * (1 - t) + b * t; }},
-        {tr("lerped and normalised (nlerp): close, but not constant speed; use glm::slerp"),
-         [](const glm::quat& a, const glm::quat& b, float t) {
-             return glm::normalize(a * (1 - t) + (glm::dot(a, b) < 0 ? -b : b) * t);
-         }},
-        {tr("lerped and normalised (nlerp), without the shortest path either; use glm::slerp"),
-         [](const glm::quat& a, const glm::quat& b, float t) { return glm::normalize(a * (1 - t) + b * t); }},
-        {tr("the shortest path is not taken: when dot(a, b) < 0, negate one quaternion before slerping "
-            "(glm::slerp does)"),
-         slerp_long_way},
-        {tr("reversed: slerp(b, a, t) goes from the second to the first"),
-         [](const glm::quat& a, const glm::quat& b, float t) { return glm::slerp(b, a, t); }},
-        {tr("not interpolated: always the first rotation"),
-         [](const glm::quat& a, const glm::quat&, float) { return a; }},
-        {tr("not interpolated: always the second rotation"),
-         [](const glm::quat&, const glm::quat& b, float) { return b; }},
+        "",
+        tr("lerped without normalising: use glm::slerp (a lerped quaternion is not a rotation)"),
+        tr("lerped and normalised (nlerp): close, but not constant speed; use glm::slerp"),
+        tr("lerped and normalised (nlerp), without the shortest path either; use glm::slerp"),
+        tr("the shortest path is not taken: when dot(a, b) < 0, negate one quaternion before slerping "
+           "(glm::slerp does)"),
+        tr("reversed: slerp(b, a, t) goes from the second to the first"),
+        tr("not interpolated: always the first rotation"),
+        tr("not interpolated: always the second rotation"),
     };
 }
 
 // Scale and translation are mixed the same way, and go wrong the same ways.
-template <class T> std::vector<way<T>> mix_ways() {
+std::vector<std::string> mix_ways() {
     return {
-        {"", [](const T& a, const T& b, float t) { return glm::mix(a, b, t); }},
-        {tr("reversed: mix(b, a, t) goes from the second to the first"),
-         [](const T& a, const T& b, float t) { return glm::mix(b, a, t); }},
-        {tr("not interpolated: always the first"), [](const T& a, const T&, float) { return a; }},
-        {tr("not interpolated: always the second"), [](const T&, const T& b, float) { return b; }},
-        {tr("a + t * b instead of mix(a, b, t) = a + t * (b - a)"),
-         [](const T& a, const T& b, float t) { return a + t * b; }},
-        {tr("a * (1 - t) + b instead of mix(a, b, t) = a * (1 - t) + b * t"),
-         [](const T& a, const T& b, float t) { return a * (1 - t) + b; }},
-        {tr("the midpoint (a + b) / 2 whatever t"),
-         [](const T& a, const T& b, float) { return (a + b) / 2.f; }},
+        "",
+        tr("reversed: mix(b, a, t) goes from the second to the first"),
+        tr("not interpolated: always the first"),
+        tr("not interpolated: always the second"),
+        tr("a + t * b instead of mix(a, b, t) = a + t * (b - a)"),
+        tr("a * (1 - t) + b instead of mix(a, b, t) = a * (1 - t) + b * t"),
+        tr("the midpoint (a + b) / 2 whatever t"),
     };
+}
+
+// What each way gives for each case, by way then case.
+struct blend_table {
+    std::vector<std::vector<glm::quat>> rotation;
+    std::vector<std::vector<float>> scale;
+    std::vector<std::vector<glm::vec3>> translation;
+    known_easings easings; // at the cases' parameters: a weight may be one of them
+};
+
+blend_table ask_blends(const grading_context& context, const std::string& interpolate_request,
+                       std::size_t cases) {
+    const task_reply reply = context.reference.run(blend_ways, interpolate_request);
+    if (!reply.ok) throw grader_error(tr("the grader's mistake models failed: {0}", {reply.problem}));
+    wire_reader in(reply.payload);
+    if (in.u32() != cases) throw wire_error("wrong count in the mistake models' reply");
+    blend_table table;
+    table.rotation.assign(rotation_blend_count, std::vector<glm::quat>(cases));
+    table.scale.assign(mix_blend_count, std::vector<float>(cases));
+    table.translation.assign(mix_blend_count, std::vector<glm::vec3>(cases));
+    for (auto& way : table.rotation)
+        for (glm::quat& q : way) q = in.quat_wxyz();
+    for (auto& way : table.scale)
+        for (float& x : way) x = in.f32();
+    for (auto& way : table.translation)
+        for (glm::vec3& v : way) v = in.vec3();
+    in.expect_end();
+    return table;
+}
+
+std::vector<float> parameters_of(const std::vector<interpolation_case>& cases) {
+    std::vector<float> parameters;
+    for (const interpolation_case& c : cases)
+        if (std::find(parameters.begin(), parameters.end(), c.t) == parameters.end()) parameters.push_back(c.t);
+    return parameters;
 }
 
 bool close(const glm::quat& x, const glm::quat& y, float tol) { // the same rotation up to sign
@@ -231,15 +244,14 @@ bool close(const glm::vec3& x, const glm::vec3& y, float tol) {
     return glm::length(x - y) <= tol;
 }
 
-// The first of `ways` that gives what the student's interpolate gave for one part of the
-// transform in every case: its index, or -1.
+// The first way whose outputs (by way, then case) are what the student's interpolate gave for one
+// part of the transform in every case: its index, or -1.
 template <class T, class Part>
-int way_taken(const std::vector<way<T>>& ways, const std::vector<interpolation_case>& cases,
-              const std::vector<bone_pose>& got, Part part, float tol) {
-    for (std::size_t w = 0; w < ways.size(); ++w) {
+int way_taken(const std::vector<std::vector<T>>& outputs, const std::vector<bone_pose>& got, Part part,
+              float tol) {
+    for (std::size_t w = 0; w < outputs.size(); ++w) {
         bool fits = true;
-        for (std::size_t i = 0; i < cases.size() && fits; ++i)
-            fits = close(ways[w].blend(part(cases[i].a), part(cases[i].b), cases[i].t), part(got[i]), tol);
+        for (std::size_t i = 0; i < got.size() && fits; ++i) fits = close(outputs[w][i], part(got[i]), tol);
         if (fits) return static_cast<int>(w);
     }
     return -1;
@@ -338,7 +350,8 @@ std::optional<weight_function> weights_taken(const std::vector<interpolation_cas
 // A weight function by name, when it is a common one: "1 - t", "t^2", a known easing, or the
 // student's own ease; else its values at a few parameters.
 // Empty when it is none of these and not confirmed.
-std::string describe_weights(const weight_function& weights, const std::vector<float>& own_ease, float tol) {
+std::string describe_weights(const weight_function& weights, const std::vector<float>& own_ease,
+                             const known_easings& easings, float tol) {
     std::vector<float> ts, ws;
     for (const auto& [t, w] : weights.at) ts.push_back(t), ws.push_back(w);
     const std::vector<std::pair<const char*, std::function<float(float)>>> forms{
@@ -356,7 +369,7 @@ std::string describe_weights(const weight_function& weights, const std::vector<f
         for (std::size_t i = 0; i < ts.size(); ++i) same = same && std::abs(ws[i] - own_ease[i]) <= tol;
         if (same) return "ease(t)";
     }
-    const std::string known = known_easing_of(ts, ws, tol);
+    const std::string known = known_easing_of(easings, ts, ws, tol);
     if (!known.empty()) return known;
     if (!weights.confirmed) return {};
     std::string text;
@@ -368,18 +381,16 @@ std::string describe_weights(const weight_function& weights, const std::vector<f
 // What is wrong with interpolate, part by part; empty when each part is blended the right way.
 // `own_ease` gives the student's ease at the cases' distinct parameters, when asked.
 std::string
-interpolation_diagnosis(const std::vector<interpolation_case>& cases, const std::vector<bone_pose>& got,
-                        float tol,
+interpolation_diagnosis(const std::vector<interpolation_case>& cases, const blend_table& blends,
+                        const std::vector<bone_pose>& got, float tol,
                         const std::function<std::vector<float>(const std::vector<float>&)>& own_ease) {
-    const std::vector<way<glm::quat>> rotation = rotation_ways();
-    const std::vector<way<float>> scale = mix_ways<float>();
-    const std::vector<way<glm::vec3>> translation = mix_ways<glm::vec3>();
+    const std::vector<std::string> rotation = rotation_ways(), mix = mix_ways();
     const auto rotation_of = [](const bone_pose& p) { return p.rotation; };
     const auto scale_of = [](const bone_pose& p) { return p.scale; };
     const auto translation_of = [](const bone_pose& p) { return p.translation; };
-    const int r = way_taken(rotation, cases, got, rotation_of, tol);
-    const int s = way_taken(scale, cases, got, scale_of, tol);
-    const int t = way_taken(translation, cases, got, translation_of, tol);
+    const int r = way_taken(blends.rotation, got, rotation_of, tol);
+    const int s = way_taken(blends.scale, got, scale_of, tol);
+    const int t = way_taken(blends.translation, got, translation_of, tol);
     // The same wrong blend of all three parts is one mistake with a name of its own.
     if (r == 5 && s == 1 && t == 1)
         return tr("the parameter is reversed: t = 0 must give the first transform, t = 1 the second");
@@ -408,7 +419,7 @@ interpolation_diagnosis(const std::vector<interpolation_case>& cases, const std:
             if (eased.size() == parameters.size())
                 own.push_back(eased[static_cast<std::size_t>(
                     std::find(parameters.begin(), parameters.end(), p) - parameters.begin())]);
-        return describe_weights(w, own, tol);
+        return describe_weights(w, own, blends.easings, tol);
     };
     // One weight function for the three parts, where each tells it.
     const auto same_weights = [&](const weight_function& a, const weight_function& b) {
@@ -435,9 +446,9 @@ interpolation_diagnosis(const std::vector<interpolation_case>& cases, const std:
         const std::string name = w ? named(*w) : std::string();
         return name.empty() ? name : tr("blended with the weight {0} instead of t", {name});
     };
-    const std::string rm = mistake(r, r > 0 ? rotation[r].name : "", rw);
-    const std::string sm = mistake(s, s > 0 ? scale[s].name : "", sw);
-    const std::string tm = mistake(t, t > 0 ? translation[t].name : "", tw);
+    const std::string rm = mistake(r, r > 0 ? rotation[r] : "", rw);
+    const std::string sm = mistake(s, s > 0 ? mix[s] : "", sw);
+    const std::string tm = mistake(t, t > 0 ? mix[t] : "", tw);
     if (r < 0 && s < 0 && t < 0 && rm.empty() && sm.empty() && tm.empty())
         return tr("interpolate differs from the reference's");
     std::vector<std::string> parts;
@@ -561,6 +572,9 @@ check_result check_stage4(const grading_context& context) {
     std::vector<bone_pose> expected_poses;
     for (std::size_t i = 0; i < cases.size(); ++i) expected_poses.push_back(expected_in.pose());
 
+    // Asked whatever the student did, so that grading the reference records the answers.
+    blend_table blends = ask_blends(context, interpolate_request.data(), cases.size());
+    blends.easings = ask_known_easings(context, parameters_of(cases));
     const task_reply got_interp = context.student.run(task::interpolate, interpolate_request.data());
     for (const rate_answers* a : {&main, &other}) {
         if (!a->reply.ok) return errored(result, a->reply);
@@ -605,7 +619,7 @@ check_result check_stage4(const grading_context& context) {
             }
             return values;
         };
-        interp_problem = interpolation_diagnosis(cases, poses, 10 * interp_tol, own_ease);
+        interp_problem = interpolation_diagnosis(cases, blends, poses, 10 * interp_tol, own_ease);
         if (interp_problem.empty()) interp_problem = tr("interpolate differs from the reference's");
         details.push_back(tr("interpolate, first wrong: from {0} to {1} at t = {2}",
                              {describe(cases[i].a), describe(cases[i].b), number(cases[i].t)}));

@@ -1,20 +1,20 @@
 #include "checks/timing.hpp"
 
 #include "checks/compare.hpp"
+#include "checks/mistake_models.hpp"
 #include "messages/translate.hpp"
 #include "runner/wire.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 namespace grader {
 namespace {
 
-constexpr double pi = std::numbers::pi;
 // Neighbouring samples are 0.001 apart: a correct easing steeper than 50 times linear there would
 // be a jump to the eye anyway (the steepest known in-out easings reach 5 to 7 times linear).
 constexpr float largest_step = 0.05f;
@@ -22,38 +22,17 @@ constexpr float largest_step = 0.05f;
 constexpr std::size_t slope_span = 10;
 constexpr double slow_slope = 0.9;
 
-struct known_easing {
-    const char* name;
-    std::function<double(double)> f;
-};
-
-double in_out(double t, double power) {
-    return t < 0.5 ? std::pow(2 * t, power) / 2 : 1 - std::pow(2 - 2 * t, power) / 2;
-}
-
-const std::vector<known_easing>& known_easings() {
-    static const std::vector<known_easing> list{
-        {"smoothstep 3t^2 - 2t^3", [](double t) { return t * t * (3 - 2 * t); }},
-        {"smootherstep 6t^5 - 15t^4 + 10t^3", [](double t) { return t * t * t * (t * (6 * t - 15) + 10); }},
-        {"sine in-out (1 - cos(pi t)) / 2", [](double t) { return (1 - std::cos(pi * t)) / 2; }},
-        {"quadratic in-out", [](double t) { return in_out(t, 2); }},
-        {"cubic in-out", [](double t) { return in_out(t, 3); }},
-        {"quartic in-out", [](double t) { return in_out(t, 4); }},
-        {"quintic in-out", [](double t) { return in_out(t, 5); }},
-        {"circular in-out",
-         [](double t) {
-             return t < 0.5 ? (1 - std::sqrt(1 - 4 * t * t)) / 2
-                            : (std::sqrt(1 - std::pow(2 - 2 * t, 2)) + 1) / 2;
-         }},
+// The known easings' names, in the mistake models' order (grader/instructor_only/easing_ways.cpp).
+// The name is the slides' term (smoothstep, ...), the same in every language.
+const std::vector<const char*>& known_easing_names() {
+    static const std::vector<const char*> names{
+        "smoothstep 3t^2 - 2t^3", "smootherstep 6t^5 - 15t^4 + 10t^3", "sine in-out (1 - cos(pi t)) / 2",
+        "quadratic in-out",       "cubic in-out",                       "quartic in-out",
+        "quintic in-out",         "circular in-out",
         // Easings that slow at one end only: named so that the half marks say which one it is.
-        {"quadratic ease-in t^2", [](double t) { return t * t; }},
-        {"cubic ease-in t^3", [](double t) { return t * t * t; }},
-        {"quadratic ease-out 1 - (1 - t)^2", [](double t) { return 1 - (1 - t) * (1 - t); }},
-        {"cubic ease-out 1 - (1 - t)^3", [](double t) { return 1 - std::pow(1 - t, 3); }},
-        {"sine ease-in 1 - cos(pi t / 2)", [](double t) { return 1 - std::cos(pi * t / 2); }},
-        {"sine ease-out sin(pi t / 2)", [](double t) { return std::sin(pi * t / 2); }},
-    };
-    return list;
+        "quadratic ease-in t^2", "cubic ease-in t^3", "quadratic ease-out 1 - (1 - t)^2",
+        "cubic ease-out 1 - (1 - t)^3", "sine ease-in 1 - cos(pi t / 2)", "sine ease-out sin(pi t / 2)"};
+    return names;
 }
 
 std::string sample(float t, float value) {
@@ -77,7 +56,7 @@ std::vector<float> easing_parameters(const grader_config& config) {
 }
 
 easing_analysis analyse_easing(const std::vector<float>& parameters, const std::vector<float>& values,
-                               float tolerance) {
+                               float tolerance, const known_easings& known) {
     easing_analysis a;
     const std::size_t n = dense_easing_samples;
     a.identity = true;
@@ -127,17 +106,44 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
     a.slows_at_start = a.start_slope < slow_slope;
     a.slows_at_end = a.end_slope < slow_slope;
 
-    a.known = known_easing_of(parameters, values, 10 * tolerance);
+    a.known = known_easing_of(known, parameters, values, 10 * tolerance);
     return a;
 }
 
-std::string known_easing_of(const std::vector<float>& parameters, const std::vector<float>& values,
-                            float tolerance) {
-    for (const known_easing& k : known_easings()) {
+known_easings ask_known_easings(const grading_context& context, const std::vector<float>& parameters) {
+    const task_reply reply = context.reference.run(easing_ways, easing_request(parameters));
+    if (!reply.ok) throw grader_error(tr("the grader's mistake models failed: {0}", {reply.problem}));
+    wire_reader in(reply.payload);
+    if (in.u32() != known_easing_names().size() || in.u32() != parameters.size())
+        throw wire_error("wrong counts in the mistake models' reply");
+    known_easings known{parameters, std::vector<std::vector<double>>(known_easing_names().size())};
+    for (std::vector<double>& values : known.values)
+        for (std::size_t i = 0; i < parameters.size(); ++i) {
+            const std::uint64_t low = in.u32(), high = in.u32();
+            values.push_back(std::bit_cast<double>(low | high << 32));
+        }
+    in.expect_end();
+    return known;
+}
+
+std::string known_easing_of(const known_easings& known, const std::vector<float>& parameters,
+                            const std::vector<float>& values, float tolerance) {
+    // Where each parameter is among the known ones (the same list, most often).
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i < known.parameters.size() && known.parameters[i] == parameters[i]) {
+            at.push_back(i);
+            continue;
+        }
+        const auto found = std::find(known.parameters.begin(), known.parameters.end(), parameters[i]);
+        if (found == known.parameters.end()) return {}; // not asked: no name
+        at.push_back(static_cast<std::size_t>(found - known.parameters.begin()));
+    }
+    for (std::size_t k = 0; k < known.values.size(); ++k) {
         bool same = true;
         for (std::size_t i = 0; i < values.size() && same; ++i)
-            same = std::abs(values[i] - k.f(parameters[i])) <= tolerance;
-        if (same) return k.name;
+            same = std::abs(values[i] - known.values[k][at[i]]) <= tolerance;
+        if (same) return known_easing_names()[k];
     }
     return {};
 }

@@ -26,10 +26,20 @@ struct easing_fault {
     std::string detail;    // the first sample where it fails, with the numbers
 };
 
+// The known easings' values at some parameters, as the mistake models give them (easing_ways in
+// checks/mistake_models.hpp): by easing, in the order of the names analyse_easing gives, then by
+// parameter.
+struct known_easings {
+    std::vector<float> parameters;
+    std::vector<std::vector<double>> values;
+};
+// Asked whatever the student did, so that grading the reference records the answers.
+known_easings ask_known_easings(const grading_context& context, const std::vector<float>& parameters);
+
 // The name of the known easing (one of those analyse_easing names) that `values` are of
-// `parameters`, each within `tolerance`; empty for none.
-std::string known_easing_of(const std::vector<float>& parameters, const std::vector<float>& values,
-                            float tolerance);
+// `parameters` (each one of `known`'s), each within `tolerance`; empty for none.
+std::string known_easing_of(const known_easings& known, const std::vector<float>& parameters,
+                            const std::vector<float>& values, float tolerance);
 
 struct easing_analysis {
     bool identity = false;            // ease(t) = t everywhere: no easing yet
@@ -43,8 +53,9 @@ struct easing_analysis {
 };
 
 // `values[i]` is the student's ease(`parameters[i]`); the first dense_easing_samples are i / 1000.
+// `known`: the known easings at `parameters`.
 easing_analysis analyse_easing(const std::vector<float>& parameters, const std::vector<float>& values,
-                               float tolerance);
+                               float tolerance, const known_easings& known);
 
 // ---- The pose rate (stage 4) ------------------------------------------------------------------
 

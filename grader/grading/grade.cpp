@@ -4,6 +4,7 @@
 #include "base/fingerprint.hpp"
 #include "grading/hidden_checks.hpp"
 #include "base/scratch_name.hpp"
+#include "checks/mistake_models.hpp"
 #include "golden/golden_source.hpp"
 #include "messages/translate.hpp"
 #include "model/load_model.hpp"
@@ -144,7 +145,11 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
                                         reference_salt(request, model_dir));
         reference_runner->keep_compiled_shaders(request.cache_dir);
     }
-    const task_source& answers = golden ? static_cast<const task_source&>(*golden) : *reference_runner;
+    // The reference's answers, and the mistake models' (checks/mistake_models.hpp): from the golden
+    // data in public mode, else from the reference and the instructor's code.
+    std::unique_ptr<task_source> with_models;
+    if (!golden) with_models = with_mistake_models(*reference_runner, m);
+    const task_source& answers = golden ? static_cast<const task_source&>(*golden) : *with_models;
     std::optional<recording_source> recorder;
     if (record) recorder.emplace(answers);
     const grading_context context{config,         m,      student, recorder ? *recorder : answers,

@@ -71,6 +71,7 @@ constexpr translation entries[] = {
     // Stage 1: the diagnosis and its details.
     {"wrong number of poses in the reply", "неверное число поз в ответе"},
     {"the reference failed stage 1: {0}", "эталонное решение не прошло задание 1: {0}"},
+    {"the grader's mistake models failed: {0}", "модели ошибок проверяющей программы не дали ответа: {0}"},
     {"returns {0} {1}: one per bone is expected (is a bone count written into the code? use bones.size())",
      "возвращает {0} {1}: нужно по одному на кость (не вписано ли число костей в код? используйте "
      "bones.size())"},

@@ -1,6 +1,7 @@
 // The grader's reading of the two choices stages 4 and 5 leave open (grader/checks/timing.hpp):
 // which functions count as an easing, and which choose_poses answers fit a constant pose rate.
 
+#include "checks/mistake_models.hpp"
 #include "checks/timing.hpp"
 #include "core/config.hpp"
 
@@ -19,11 +20,21 @@ using grader::easing_analysis;
 constexpr float tolerance = 1e-4f;
 constexpr float pi = std::numbers::pi_v<float>;
 
+// The known easings from the instructor's mistake models, as the grader asks them.
+grader::known_easings known_at(const std::vector<float>& parameters) {
+    struct no_reference : grader::task_source {
+        grader::task_reply run(grader::task, const std::string&) const override { return {}; }
+    };
+    const no_reference none;
+    const model no_model;
+    return grader::ask_known_easings(*grader::with_mistake_models(none, no_model), parameters);
+}
+
 easing_analysis analyse(const std::function<float(float)>& ease) {
     const std::vector<float> parameters = grader::easing_parameters(grader::grader_config{});
     std::vector<float> values;
     for (float t : parameters) values.push_back(ease(t));
-    return grader::analyse_easing(parameters, values, tolerance);
+    return grader::analyse_easing(parameters, values, tolerance, known_at(parameters));
 }
 
 struct easing_case {

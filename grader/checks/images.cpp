@@ -84,7 +84,7 @@ student_choices choices(const grading_context& context) {
     if (!easing.reply.ok || !easing.malformed.empty()) return c;
     const easing_analysis a =
         analyse_easing(easing.parameters, easing.values, context.config.tolerance.easing,
-                       ask_known_easings(context, easing.parameters));
+                       ask_known_easings(context.reference, easing.parameters));
     if (!a.valid()) return c;
     const task_reply own = context.reference.run(task::ease, easing_request(easing.parameters));
     if (!own.ok) throw grader_error(tr("the reference failed stage 5: {0}", {own.problem}));

@@ -574,7 +574,7 @@ check_result check_stage4(const grading_context& context) {
 
     // Asked whatever the student did, so that grading the reference records the answers.
     blend_table blends = ask_blends(context, interpolate_request.data(), cases.size());
-    blends.easings = ask_known_easings(context, parameters_of(cases));
+    blends.easings = ask_known_easings(context.reference, parameters_of(cases));
     const task_reply got_interp = context.student.run(task::interpolate, interpolate_request.data());
     for (const rate_answers* a : {&main, &other}) {
         if (!a->reply.ok) return errored(result, a->reply);

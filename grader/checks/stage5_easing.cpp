@@ -49,7 +49,7 @@ check_result check_stage5(const grading_context& context) {
     result.curve = easing_curve(context, got);
 
     const easing_analysis a = analyse_easing(got.parameters, got.values, context.config.tolerance.easing,
-                                             ask_known_easings(context, got.parameters));
+                                             ask_known_easings(context.reference, got.parameters));
     if (a.identity)
         return failed(result, verdict::not_implemented,
                       tr("not implemented yet: no easing, ease(t) returns t"), {});

@@ -110,8 +110,8 @@ easing_analysis analyse_easing(const std::vector<float>& parameters, const std::
     return a;
 }
 
-known_easings ask_known_easings(const grading_context& context, const std::vector<float>& parameters) {
-    const task_reply reply = context.reference.run(easing_ways, easing_request(parameters));
+known_easings ask_known_easings(const task_source& models, const std::vector<float>& parameters) {
+    const task_reply reply = models.run(easing_ways, easing_request(parameters));
     if (!reply.ok) throw grader_error(tr("the grader's mistake models failed: {0}", {reply.problem}));
     wire_reader in(reply.payload);
     if (in.u32() != known_easing_names().size() || in.u32() != parameters.size())

@@ -33,8 +33,8 @@ struct known_easings {
     std::vector<float> parameters;
     std::vector<std::vector<double>> values;
 };
-// Asked whatever the student did, so that grading the reference records the answers.
-known_easings ask_known_easings(const grading_context& context, const std::vector<float>& parameters);
+// `models`: the grading_context's reference, which answers the mistake models too.
+known_easings ask_known_easings(const task_source& models, const std::vector<float>& parameters);
 
 // The name of the known easing (one of those analyse_easing names) that `values` are of
 // `parameters` (each one of `known`'s), each within `tolerance`; empty for none.

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -394,6 +395,23 @@ std::vector<std::string> written_apart_names() {
     return result;
 }
 
+// The written-apart submission `c` in `folder`: its author's two files, with its edits applied.
+fs::path make_written_apart(const json& c, const fs::path& folder) {
+    fs::create_directories(folder);
+    for (const char* file : {"stages.cpp", "skinning.vert"}) {
+        std::string text = read_file(written_apart / c.value("based_on", c["name"].get<std::string>()) / file);
+        for (const json& edit : c.value("edits", json::array())) {
+            if (edit["file"] != file) continue;
+            const std::string from = edit["from"];
+            const auto at = text.find(from);
+            EXPECT_NE(at, std::string::npos) << c["name"] << ": edit does not apply: " << from;
+            if (at != std::string::npos) text.replace(at, from.size(), edit["to"].get<std::string>());
+        }
+        std::ofstream(folder / file, std::ios::binary) << text;
+    }
+    return folder;
+}
+
 class WrittenApart : public testing::TestWithParam<std::string> {};
 
 TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
@@ -403,19 +421,7 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     if (!c.contains("stage") && correct_ones_left_out(GetParam()))
         GTEST_SKIP() << "the plain build grades every correct submission";
     const fs::path dir = fresh_dir("written-apart-" + GetParam());
-    const fs::path folder = dir / "submission";
-    fs::create_directories(folder);
-    for (const char* file : {"stages.cpp", "skinning.vert"}) {
-        std::string text = read_file(written_apart / c.value("based_on", GetParam()) / file);
-        for (const json& edit : c.value("edits", json::array())) {
-            if (edit["file"] != file) continue;
-            const std::string from = edit["from"];
-            const auto at = text.find(from);
-            ASSERT_NE(at, std::string::npos) << GetParam() << ": edit does not apply: " << from;
-            text.replace(at, from.size(), edit["to"].get<std::string>());
-        }
-        std::ofstream(folder / file, std::ios::binary) << text;
-    }
+    const fs::path folder = make_written_apart(c, dir / "submission");
     const graded g = grade(folder, dir);
     if (!public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
     for (const json& result : g.report["checks"]) {
@@ -721,5 +727,53 @@ INSTANTIATE_TEST_SUITE_P(Submissions, AnotherRenderer,
                          testing::Values("reference_as_is", "easing_sine", "two_poses_per_second",
                                          "translation_on_normals", "lerp_not_normalised"),
                          case_name);
+
+// The corpus as classes, for the student kit's test (tests/kit/test_kit.sh): every mutant, correct
+// variant and written-apart submission on the first model, and the skeleton, one folder each, in
+// one class folder per config they are graded with (class-0 with none; class-N with its
+// class-N.json beside it). That test grades each class with the kit's grader and with this build's
+// (--no-hidden) and expects the same reports: the kit's grader has no mistake models' code, only
+// their recorded answers. SKINNING_CORPUS_OUT names where; without it, a scratch folder that is
+// removed, and the test checks only that every case was written.
+TEST(Corpus, IsWrittenAsClassesByConfig) {
+    const char* wanted = std::getenv("SKINNING_CORPUS_OUT");
+    const fs::path out = wanted ? fs::path(wanted) : fresh_dir("corpus");
+    std::vector<json> configs{nullptr};
+    std::size_t written = 0;
+    const auto class_of = [&](const json& config) {
+        auto at = std::find(configs.begin(), configs.end(), config);
+        if (at == configs.end()) {
+            configs.push_back(config);
+            at = configs.end() - 1;
+            std::ofstream(out / ("class-" + std::to_string(at - configs.begin()) + ".json")) << config.dump(1);
+        }
+        return out / ("class-" + std::to_string(at - configs.begin()));
+    };
+    const auto add = [&](const json& c, const std::string& prefix) {
+        const fs::path scratch = fresh_dir("corpus-case");
+        const fs::path made = make_submission(c, scratch);
+        const fs::path folder = class_of(c.value("config", json())) / (prefix + c["name"].get<std::string>());
+        fs::create_directories(folder.parent_path());
+        fs::remove_all(folder);
+        fs::copy(made, folder, fs::copy_options::recursive);
+        fs::remove_all(scratch);
+        ++written;
+    };
+    for (const json& c : cases()["mutants"]) add(c, "mutant-");
+    for (const json& c : cases()["correct"]) add(c, "correct-");
+    for (const json& c : written_apart_cases()) {
+        make_written_apart(c, class_of(nullptr) / ("written-apart-" + c["name"].get<std::string>()));
+        ++written;
+    }
+    copy_submission("student/stages.cpp", "shaders/skinning.vert", class_of(nullptr) / "skeleton");
+    ++written;
+    std::size_t found = 0;
+    for (std::size_t k = 0; k < configs.size(); ++k)
+        for (const auto& entry : fs::directory_iterator(out / ("class-" + std::to_string(k))))
+            found += entry.is_directory();
+    EXPECT_EQ(found, written);
+    EXPECT_EQ(written, cases()["mutants"].size() + cases()["correct"].size() + written_apart_cases().size() + 1);
+    if (!wanted && !HasFailure()) fs::remove_all(out);
+}
 
 } // namespace

@@ -143,6 +143,34 @@ cp "$source_dir/reference/stages.cpp" "$student_kit/student/stages.cpp"
 cp "$source_dir/reference/skinning.vert" "$student_kit/shaders/skinning.vert"
 grade "$unpacked/grade-reference" 0 full
 
+echo "== the kit grades the project's corpus as the instructor's grader does (--no-hidden)"
+# Every mutant, correct variant and written-apart submission, and the skeleton (tests/submissions/),
+# as classes by their configs, graded once by each grader: the kit's has no code of the mistake
+# models, only their answers in the golden data, and must name every mistake alike.
+started=$SECONDS
+corpus=$unpacked/corpus
+SKINNING_CORPUS_OUT=$corpus "$build/tests/test_grader_mutants" --gtest_filter=Corpus.IsWrittenAsClassesByConfig \
+  >"$unpacked/corpus.log" 2>&1 || { cat "$unpacked/corpus.log"; fail "the corpus could not be written"; }
+graded_classes=0
+for class in "$corpus"/class-*/; do
+  class=${class%/}
+  options=(--no-html --no-colour --jobs 2)
+  [ ! -f "$class.json" ] || options+=(--config "$class.json")
+  status=0
+  "$build/grader/grade" --class "$class" --out "$class-instructor" --no-hidden "${options[@]}" \
+    >"$class-instructor.log" 2>&1 || status=$?
+  [ "$status" -le 1 ] || { cat "$class-instructor.log"; fail "the instructor's grader could not grade $class"; }
+  status=0
+  (cd "$student_kit" && build/default/grader/grade --class "$class" --out "$class-kit" "${options[@]}") \
+    >"$class-kit.log" 2>&1 || status=$?
+  [ "$status" -le 1 ] || { cat "$class-kit.log"; fail "the kit's grader could not grade $class"; }
+  python3 "$source_dir/tests/kit/compare_class_reports.py" "$class" "$class-instructor" "$class-kit" ||
+    fail "the kit graded $class otherwise than the instructor's grader (above)"
+  graded_classes=$((graded_classes + 1))
+done
+[ "$graded_classes" -gt 0 ] || fail "no class in $corpus"
+echo "   the corpus, graded twice, in $((SECONDS - started)) s"
+
 echo "== the CI templates, on the reference's stages.cpp with the skeleton's shader (some points)"
 cp "$kit/shaders/skinning.vert" "$student_kit/shaders/skinning.vert"
 bash "$source_dir/tests/kit/test_ci_templates.sh" "$student_kit" "$out" "$source_dir" "$unpacked/ci"

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Compares two gradings of the same class folder, report.json by report.json: the instructor's
+grader (--no-hidden) and the student kit's (public mode, the mistake models' answers read from the
+golden data). They must agree on everything but `mode`: points, verdicts, diagnoses, details.
+A check that ran into its time limit in one grading may finish in the other as the machine's load
+goes: such a check is left out of both, with the totals (as tests/test_grader_mutants.cpp did).
+  tests/kit/compare_class_reports.py CLASS_DIR INSTRUCTOR_OUT KIT_OUT
+Prints one line per student that differs, with the first difference, and a summary; exits 1 when
+any differs or a report is missing."""
+import json
+import os
+import sys
+
+
+def normalised(report):
+    report = dict(report)
+    report.pop("mode", None)
+    checks = [dict(c) for c in report.get("checks", [])]
+    report["checks"] = checks
+    return report
+
+
+def leave_out_timeouts(a, b):
+    for i, (x, y) in enumerate(zip(a["checks"], b["checks"])):
+        if x.get("diagnosis", "").startswith("timed out") or y.get("diagnosis", "").startswith("timed out"):
+            a["checks"][i] = b["checks"][i] = {"id": x.get("id"), "left out": "timed out"}
+            for key in ("points", "passed"):
+                a[key] = b[key] = None
+
+
+def first_difference(a, b, path=""):
+    if type(a) is not type(b):
+        return f"{path}: {a!r} != {b!r}"
+    if isinstance(a, dict):
+        for key in sorted(set(a) | set(b)):
+            if key not in a or key not in b:
+                return f"{path}/{key}: only in {'the kit' if key in b else 'the instructor'}'s"
+            found = first_difference(a[key], b[key], f"{path}/{key}")
+            if found:
+                return found
+        return None
+    if isinstance(a, list):
+        for i, (x, y) in enumerate(zip(a, b)):
+            found = first_difference(x, y, f"{path}[{i}]")
+            if found:
+                return found
+        return None if len(a) == len(b) else f"{path}: {len(a)} entries != {len(b)}"
+    return None if a == b else f"{path}: {a!r} != {b!r}"
+
+
+def main():
+    if len(sys.argv) != 4:
+        print(__doc__.splitlines()[-3], file=sys.stderr)
+        return 2
+    class_dir, instructor, kit = sys.argv[1:]
+    students = sorted(n for n in os.listdir(class_dir) if os.path.isdir(os.path.join(class_dir, n)))
+    different = 0
+    for name in students:
+        reports = [os.path.join(out, name, "report.json") for out in (instructor, kit)]
+        if not all(os.path.isfile(r) for r in reports):
+            print(f"compare_class_reports: {name}: no report.json in {' or '.join(reports)}")
+            different += 1
+            continue
+        a, b = (normalised(json.load(open(r, encoding="utf-8"))) for r in reports)
+        leave_out_timeouts(a, b)
+        found = first_difference(a, b)
+        if found:
+            print(f"compare_class_reports: {name}: the kit grades otherwise: {found}")
+            different += 1
+    print(f"compare_class_reports: {class_dir}: {len(students) - different} of {len(students)} "
+          "students graded alike by the kit and the instructor's grader")
+    return 1 if different or not students else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -56,13 +56,15 @@ trap 'rm -rf "$scratch"' EXIT
 # What goes in, from the files git tracks (so nothing built or local slips in). Everything else
 # stays out: reference/, tests/ (mutants, tests that embed the reference), bench/, tools/ (the asset
 # generator), slides/ (its sources build figures from mutants), assets/short_human/ (the instructor's
-# second model), scripts/ but install-deps.sh, .ci/ (the project's own CI).
+# second model), scripts/ but install-deps.sh, .ci/ (the project's own CI), grader/instructor_only/
+# (the mistake models' code, which computes the stages' answers: the golden data holds its answers).
 # The CI templates (ci/) go in as they are, and two of them also where GitHub and GitLab look.
 left_out() { # PATH: told to leave it out, or the instructor's data for the hidden checks
   local pattern
   # Any file named *hidden* but the grader's code: grader/config/hidden.json holds the hidden checks'
   # inputs and seed; grader/grading/hidden_checks.cpp only reads them, and the kit's grader needs it.
   case "${1,,}" in
+  grader/instructor_only/*) return 0 ;; # the mistake models' code: it computes the stages' answers
   *.cpp | *.hpp) ;;
   *hidden*) return 0 ;;
   esac

@@ -19,7 +19,7 @@ double in_out(double t, double power) {
     return t < 0.5 ? std::pow(2 * t, power) / 2 : 1 - std::pow(2 - 2 * t, power) / 2;
 }
 
-const std::vector<std::function<double(double)>>& known_easings() {
+const std::vector<std::function<double(double)>>& easing_functions() {
     static const std::vector<std::function<double(double)>> list{
         [](double t) { return t * t * (3 - 2 * t); },
         [](double t) { return t * t * t * (t * (6 * t - 15) + 10); },
@@ -51,9 +51,9 @@ std::string easing_ways_reply(const std::string& request) {
     for (float& t : parameters) t = in.f32();
     in.expect_end();
     fw::byte_writer out;
-    out.u32(static_cast<std::uint32_t>(known_easings().size()));
+    out.u32(static_cast<std::uint32_t>(easing_functions().size()));
     out.u32(static_cast<std::uint32_t>(parameters.size()));
-    for (const auto& f : known_easings())
+    for (const auto& f : easing_functions())
         for (float t : parameters) {
             const auto bits = std::bit_cast<std::uint64_t>(f(t));
             out.u32(static_cast<std::uint32_t>(bits)), out.u32(static_cast<std::uint32_t>(bits >> 32));

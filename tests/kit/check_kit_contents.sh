@@ -31,6 +31,26 @@ done < <(find . -mindepth 1 \( -path ./reference-renders -prune \) -o \( -iname 
 while IFS= read -r -d '' path; do
   violation "${path#./}: reference-renders/ must hold PNG files only"
 done < <(find ./reference-renders -type f ! -iname '*.png' -print0 2>/dev/null)
+# The mistake models' code (checks/mistake_models.hpp) computes the stages' answers: the kit's grader
+# reads their answers from the golden data instead.
+[ ! -e grader/instructor_only ] || violation "grader/instructor_only/: the mistake models' code, not part of a student kit"
+# Nor may a kit file define a function that the mistake models' code defines, whatever its folder:
+# each of them computes some stage's answer, right or wrong (a function named like it, defined
+# elsewhere, is the same code moved out of the folder the kit leaves out).
+defined_names() { # the names of the functions defined at the start of a line in FILES
+  grep -hoE '^[A-Za-z_][A-Za-z0-9_:<>, ]*[ *&]([A-Za-z_][A-Za-z0-9_]*)\(' "$@" |
+    sed -E 's/.*[ *&]([A-Za-z_][A-Za-z0-9_]*)\($/\1/' | sort -u
+}
+mapfile -t instructor_files < <(find "$source_dir/grader/instructor_only" -name '*.cpp' 2>/dev/null)
+if [ "${#instructor_files[@]}" -gt 0 ]; then
+  while IFS= read -r name; do
+    while IFS= read -r hit; do
+      violation "${hit#./}: defines $name(), which grader/instructor_only/ defines: it computes a stage's answer"
+    done < <(grep -rnE --include='*.cpp' --include='*.hpp' --include='*.h' --include='*.cc' \
+      "^[A-Za-z_][A-Za-z0-9_:<>, ]*[ *&]$name\(" . | cut -d: -f1,2 || true)
+  done < <(comm -23 <(defined_names "${instructor_files[@]}") <(grep -ohE '[A-Za-z_][A-Za-z0-9_]*\(' \
+    "$source_dir/grader/checks/mistake_models.hpp" | tr -d '(' | sort -u)) # but the interface it declares
+fi
 # The tests embed the reference (mutants are made from it), bench/ and tools/ link it, the slides'
 # sources build figures from mutants: none of them belong in a kit, whatever their files are named.
 for folder in tests bench tools .git; do
@@ -94,13 +114,19 @@ runs() { # the runs of 3 non-trivial lines of each file, one per line, as "L1<US
 }
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-runs "$source_dir/student/stages.cpp" "$source_dir/shaders/skinning.vert" | cut -f1 | sort -u >"$scratch/given"
-runs "$source_dir/reference/stages.cpp" "$source_dir/reference/skinning.vert" | cut -f1 | sort -u |
-  comm -23 - "$scratch/given" >"$scratch/secret"
+# The mistake models' code (grader/instructor_only/) is looked for as the reference is; the rest of the
+# grader, which the kit holds, shares some lines with it (namespaces, a reply's reading): those are
+# given too.
+mapfile -t shipped < <(find "$source_dir/grader" \( -path "$source_dir/grader/instructor_only" -prune \) -o \
+  -type f \( -name '*.cpp' -o -name '*.hpp' \) -print)
+runs "$source_dir/student/stages.cpp" "$source_dir/shaders/skinning.vert" "${shipped[@]}" | cut -f1 |
+  sort -u >"$scratch/given"
+runs "$source_dir/reference/stages.cpp" "$source_dir/reference/skinning.vert" "${instructor_files[@]}" |
+  cut -f1 | sort -u | comm -23 - "$scratch/given" >"$scratch/secret"
 while IFS= read -r -d '' path; do
   grep -Iq . "$path" || continue # binary (PNG, the model's .bin files) or empty
   while IFS=$'\t' read -r line; do
-    violation "${path#./}:$line: 3 lines of reference/stages.cpp or reference/skinning.vert"
+    violation "${path#./}:$line: 3 lines of reference/stages.cpp, reference/skinning.vert or grader/instructor_only/"
   done < <(runs "$path" | awk -F'\t' 'FILENAME != "-" { secret[$0]; next } $1 in secret { print $2 }' "$scratch/secret" -)
 done < <(find . -type f -print0)
 

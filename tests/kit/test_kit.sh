@@ -47,7 +47,7 @@ for path in README.md CMakeLists.txt CMakePresets.json .clang-format .gitignore 
   [ -s "$kit/$path" ] || fail "the kit has no $path"
 done
 for path in reference tests bench tools slides/slides.tex assets/short_human scripts/main.sh scripts/test.sh \
-  student/KIT_README.md .ci .git; do
+  student/KIT_README.md .ci .git grader/instructor_only; do
   [ ! -e "$kit/$path" ] || fail "the kit must not have $path"
 done
 cmp -s "$kit/README.md" "$source_dir/student/KIT_README.md" || fail "the kit's README.md is not student/KIT_README.md"
@@ -74,6 +74,18 @@ expect_violation "3 lines of reference/stages.cpp" "^check_kit_contents: student
 cp -a "$kit" "$contaminated"
 grep -A3 'vec3 skinned_position' "$source_dir/reference/skinning.vert" >"$contaminated/shaders/solution.glsl"
 expect_violation "3 lines of reference/skinning.vert" "^check_kit_contents: shaders/solution.glsl:1: 3 lines of"
+# The mistake models' code (grader/instructor_only/): the folder itself, a file of it moved into the
+# kit's grader, and one of its functions defined elsewhere under its own name.
+cp -a "$kit" "$contaminated"
+cp -a "$source_dir/grader/instructor_only" "$contaminated/grader/"
+expect_violation "grader/instructor_only/" "^check_kit_contents: grader/instructor_only/: the mistake models' code"
+cp -a "$kit" "$contaminated"
+cp "$source_dir/grader/instructor_only/blend_ways.cpp" "$contaminated/grader/checks/helpers.cpp"
+expect_violation "a file of grader/instructor_only/ moved" "^check_kit_contents: grader/checks/helpers.cpp:[0-9]*: 3 lines of"
+cp -a "$kit" "$contaminated"
+printf 'glm::quat slerp_long_way(const glm::quat& a, const glm::quat& b, float t) {\n    return a;\n}\n' \
+  >>"$contaminated/grader/checks/compare.cpp"
+expect_violation "a mistake model's function" "^check_kit_contents: grader/checks/compare.cpp:[0-9]*: defines slerp_long_way()"
 # Compiled code under a harmless name: the reference's libstages.so when this build has it.
 cp -a "$kit" "$contaminated"
 elf=$build/grader/reference/libstages.so

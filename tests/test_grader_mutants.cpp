@@ -236,9 +236,11 @@ void expect_no_misleading_words(const json& c, const json& report) {
     }
 }
 
-// Under the sanitizers a grading takes 13 s: public mode is compared there on the correct
-// solutions graded (the reference) and the skeleton only; the plain build compares every case.
-bool public_mode_left_out() {
+// Public mode is compared with the instructor's grading on every case of the corpus by the student
+// kit's test (tests/kit/test_kit.sh grades it as classes with the kit's grader and with this one,
+// once for all, instead of a second grading per case here). Here only under the sanitizers, where
+// that test does not run, on the reference and the skeleton: public mode's own code under ASan.
+bool public_mode_compared_here() {
     return SANITIZED_BUILD;
 }
 
@@ -255,8 +257,6 @@ void expect_fails_its_own_stages(const json& c, const std::string& model) {
         GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
-    if (model.empty() && !public_mode_left_out())
-        expect_the_same_in_public_mode(folder, dir, c.value("config", json()), g);
     expect_no_side_effects(c, before, g);
     expect_no_misleading_words(c, g.report);
     const std::vector<std::string> failing = c.contains("stages")
@@ -356,7 +356,7 @@ TEST_P(CorrectVariant, GetsFullMarks) {
     const fs::path folder = make_submission(c, dir);
     const graded g = grade(folder, dir);
     EXPECT_EQ(g.exit_code, 0) << g.output;
-    expect_the_same_in_public_mode(folder, dir, nullptr, g);
+    if (public_mode_compared_here()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
     expect_no_side_effects(c, before, g);
     EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
     for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
@@ -399,7 +399,8 @@ std::vector<std::string> written_apart_names() {
 fs::path make_written_apart(const json& c, const fs::path& folder) {
     fs::create_directories(folder);
     for (const char* file : {"stages.cpp", "skinning.vert"}) {
-        std::string text = read_file(written_apart / c.value("based_on", c["name"].get<std::string>()) / file);
+        std::string text =
+            read_file(written_apart / c.value("based_on", c["name"].get<std::string>()) / file);
         for (const json& edit : c.value("edits", json::array())) {
             if (edit["file"] != file) continue;
             const std::string from = edit["from"];
@@ -423,7 +424,6 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     const fs::path dir = fresh_dir("written-apart-" + GetParam());
     const fs::path folder = make_written_apart(c, dir / "submission");
     const graded g = grade(folder, dir);
-    if (!public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
     for (const json& result : g.report["checks"]) {
         EXPECT_NE(result["verdict"], "error") << result["id"] << ": " << result["diagnosis"];
     }
@@ -696,7 +696,7 @@ TEST(HardCoded, PassesThePublicChecksAndFailsTheHiddenOnes) {
 class AnotherRenderer : public testing::TestWithParam<std::string> {};
 
 TEST_P(AnotherRenderer, GradesAsLlvmpipeDoes) {
-    if (public_mode_left_out()) GTEST_SKIP() << "the plain build compares the renderers";
+    if (SANITIZED_BUILD) GTEST_SKIP() << "the plain build compares the renderers";
     const bool correct = GetParam() == "reference_as_is" || GetParam().rfind("easing_", 0) == 0 ||
                          GetParam().find("per_second") != std::string::npos;
     const json& c = correct ? find("correct", GetParam()) : find("mutants", GetParam());
@@ -745,7 +745,8 @@ TEST(Corpus, IsWrittenAsClassesByConfig) {
         if (at == configs.end()) {
             configs.push_back(config);
             at = configs.end() - 1;
-            std::ofstream(out / ("class-" + std::to_string(at - configs.begin()) + ".json")) << config.dump(1);
+            std::ofstream(out / ("class-" + std::to_string(at - configs.begin()) + ".json"))
+                << config.dump(1);
         }
         return out / ("class-" + std::to_string(at - configs.begin()));
     };
@@ -772,7 +773,8 @@ TEST(Corpus, IsWrittenAsClassesByConfig) {
         for (const auto& entry : fs::directory_iterator(out / ("class-" + std::to_string(k))))
             found += entry.is_directory();
     EXPECT_EQ(found, written);
-    EXPECT_EQ(written, cases()["mutants"].size() + cases()["correct"].size() + written_apart_cases().size() + 1);
+    EXPECT_EQ(written,
+              cases()["mutants"].size() + cases()["correct"].size() + written_apart_cases().size() + 1);
     if (!wanted && !HasFailure()) fs::remove_all(out);
 }
 

@@ -175,8 +175,10 @@ composition_table ask_compositions(const grading_context& context, const std::ve
                       each = table.poses * table.bones;
     if (table.poses != asked.size() || table.bones != context.human.bones.size())
         throw wire_error("wrong counts in the mistake models' reply");
-    for (std::size_t i = 0; i < linear * each; ++i) table.rotation.push_back(in.quat_wxyz()), table.scale.push_back(in.f32());
-    for (std::size_t i = 0; i < linear * translation_way_count * each; ++i) table.translation.push_back(in.vec3());
+    for (std::size_t i = 0; i < linear * each; ++i)
+        table.rotation.push_back(in.quat_wxyz()), table.scale.push_back(in.f32());
+    for (std::size_t i = 0; i < linear * translation_way_count * each; ++i)
+        table.translation.push_back(in.vec3());
     in.expect_end();
     return table;
 }

@@ -226,7 +226,8 @@ blend_table ask_blends(const grading_context& context, const std::string& interp
 std::vector<float> parameters_of(const std::vector<interpolation_case>& cases) {
     std::vector<float> parameters;
     for (const interpolation_case& c : cases)
-        if (std::find(parameters.begin(), parameters.end(), c.t) == parameters.end()) parameters.push_back(c.t);
+        if (std::find(parameters.begin(), parameters.end(), c.t) == parameters.end())
+            parameters.push_back(c.t);
     return parameters;
 }
 

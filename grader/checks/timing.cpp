@@ -27,8 +27,7 @@ constexpr double slow_slope = 0.9;
 const std::vector<const char*>& known_easing_names() {
     static const std::vector<const char*> names{
         "smoothstep 3t^2 - 2t^3", "smootherstep 6t^5 - 15t^4 + 10t^3", "sine in-out (1 - cos(pi t)) / 2",
-        "quadratic in-out",       "cubic in-out",                       "quartic in-out",
-        "quintic in-out",         "circular in-out",
+        "quadratic in-out", "cubic in-out", "quartic in-out", "quintic in-out", "circular in-out",
         // Easings that slow at one end only: named so that the half marks say which one it is.
         "quadratic ease-in t^2", "cubic ease-in t^3", "quadratic ease-out 1 - (1 - t)^2",
         "cubic ease-out 1 - (1 - t)^3", "sine ease-in 1 - cos(pi t / 2)", "sine ease-out sin(pi t / 2)"};

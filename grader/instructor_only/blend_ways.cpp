@@ -22,26 +22,41 @@ glm::quat slerp_long_way(const glm::quat& a, const glm::quat& b, float t) {
 
 glm::quat blend_rotation(std::size_t way, const glm::quat& a, const glm::quat& b, float t) {
     switch (way) {
-    case 0: return glm::slerp(a, b, t);
-    case 1: return a * (1 - t) + b * t;
-    case 2: return glm::normalize(a * (1 - t) + (glm::dot(a, b) < 0 ? -b : b) * t);
-    case 3: return glm::normalize(a * (1 - t) + b * t);
-    case 4: return slerp_long_way(a, b, t);
-    case 5: return glm::slerp(b, a, t);
-    case 6: return a;
-    default: return b;
+    case 0:
+        return glm::slerp(a, b, t);
+    case 1:
+        return a * (1 - t) + b * t;
+    case 2:
+        return glm::normalize(a * (1 - t) + (glm::dot(a, b) < 0 ? -b : b) * t);
+    case 3:
+        return glm::normalize(a * (1 - t) + b * t);
+    case 4:
+        return slerp_long_way(a, b, t);
+    case 5:
+        return glm::slerp(b, a, t);
+    case 6:
+        return a;
+    default:
+        return b;
     }
 }
 
 template <class T> T mix(std::size_t way, const T& a, const T& b, float t) {
     switch (way) {
-    case 0: return glm::mix(a, b, t);
-    case 1: return glm::mix(b, a, t);
-    case 2: return a;
-    case 3: return b;
-    case 4: return a + t * b;
-    case 5: return a * (1 - t) + b;
-    default: return (a + b) / 2.f;
+    case 0:
+        return glm::mix(a, b, t);
+    case 1:
+        return glm::mix(b, a, t);
+    case 2:
+        return a;
+    case 3:
+        return b;
+    case 4:
+        return a + t * b;
+    case 5:
+        return a * (1 - t) + b;
+    default:
+        return (a + b) / 2.f;
     }
 }
 

@@ -76,14 +76,16 @@ std::string composition_ways_reply(const model& human, const std::string& reques
     for (pose& p : poses) p = in.poses(4096);
     in.expect_end();
     fw::byte_writer out;
-    out.u32(static_cast<std::uint32_t>(poses.size())), out.u32(static_cast<std::uint32_t>(human.bones.size()));
+    out.u32(static_cast<std::uint32_t>(poses.size())),
+        out.u32(static_cast<std::uint32_t>(human.bones.size()));
     std::vector<std::vector<globals>> composed; // by rule, in the order below
     for (std::size_t p = 0; p < parent_source_count; ++p)
         for (std::size_t r = 0; r < rotation_way_count; ++r)
             for (std::size_t s = 0; s < scale_way_count; ++s)
                 for (std::size_t t = 0; t < translation_way_count; ++t) {
                     std::vector<globals> all;
-                    for (const pose& local : poses) all.push_back(compose_by(human.bones, local, {p, r, s, t}));
+                    for (const pose& local : poses)
+                        all.push_back(compose_by(human.bones, local, {p, r, s, t}));
                     composed.push_back(std::move(all));
                 }
     for (std::size_t rule = 0; rule < composed.size(); rule += translation_way_count)

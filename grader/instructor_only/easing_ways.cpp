@@ -29,7 +29,8 @@ const std::vector<std::function<double(double)>>& easing_functions() {
         [](double t) { return in_out(t, 4); },
         [](double t) { return in_out(t, 5); },
         [](double t) {
-            return t < 0.5 ? (1 - std::sqrt(1 - 4 * t * t)) / 2 : (std::sqrt(1 - std::pow(2 - 2 * t, 2)) + 1) / 2;
+            return t < 0.5 ? (1 - std::sqrt(1 - 4 * t * t)) / 2
+                           : (std::sqrt(1 - std::pow(2 - 2 * t, 2)) + 1) / 2;
         },
         [](double t) { return t * t; },
         [](double t) { return t * t * t; },

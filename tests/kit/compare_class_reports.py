@@ -9,11 +9,26 @@ Prints one line per student that differs, with the first difference, and a summa
 any differs or a report is missing."""
 import json
 import os
+import re
 import sys
+
+# The grader's own runner is named by its path where a child printed it (a symbol lookup error):
+# each grader's is in its own build.
+RUNNER = re.compile(r"[^\s:'\"]*/grader/student_runner")
+
+
+def without_paths(value):
+    if isinstance(value, str):
+        return RUNNER.sub("student_runner", value)
+    if isinstance(value, list):
+        return [without_paths(v) for v in value]
+    if isinstance(value, dict):
+        return {k: without_paths(v) for k, v in value.items()}
+    return value
 
 
 def normalised(report):
-    report = dict(report)
+    report = without_paths(report)
     report.pop("mode", None)
     checks = [dict(c) for c in report.get("checks", [])]
     report["checks"] = checks

@@ -4,6 +4,7 @@
 // built and graded by the real grader program, as an instructor would run it.
 
 #include "support/files.hpp"
+#include "support/mutant_edits.hpp"
 #include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,12 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <thread>
+
+#include <csignal>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -85,20 +92,10 @@ fs::path fresh_dir(const std::string& name) {
 
 // The reference's two files with the edits applied; fails the test if an edit does not apply.
 fs::path make_submission(const json& c, const fs::path& dir) {
-    std::map<std::string, std::string> files{
-        {"stages.cpp", read_file(source_dir / "reference/stages.cpp")},
-        {"skinning.vert", read_file(source_dir / "reference/skinning.vert")}};
-    const json replaced = c.value("replace", json::object()), extra = c.value("extra_files", json::object());
-    for (const auto& [name, text] : replaced.items()) files.at(name) = text;
-    for (const json& edit : c["edits"]) {
-        std::string& text = files.at(edit["file"]);
-        const std::string from = edit["from"], to = edit["to"];
-        const auto at = text.find(from);
-        EXPECT_NE(at, std::string::npos) << c["name"] << ": edit does not apply: " << from;
-        EXPECT_EQ(text.find(from, at + 1), std::string::npos)
-            << c["name"] << ": edit applies twice: " << from;
-        if (at != std::string::npos) text.replace(at, from.size(), to);
-    }
+    const test_support::edited_files edited = test_support::apply_edits(c, source_dir);
+    for (const std::string& problem : edited.problems) ADD_FAILURE() << problem;
+    const auto& files = edited.files;
+    const json extra = c.value("extra_files", json::object());
     const fs::path folder = dir / "submission";
     fs::create_directories(folder);
     for (const auto& [name, text] : files) std::ofstream(folder / name, std::ios::binary) << text;
@@ -142,28 +139,17 @@ graded grade(const fs::path& folder, const fs::path& dir, const json& config = n
     return {r.exit_code, r.output, report};
 }
 
-// The student kit's grader has no reference: it grades against the reference's answers recorded
-// in the golden data (grade --public), and must give the same report, all but its `mode`.
-void expect_the_same_in_public_mode(const fs::path& folder, const fs::path& dir, const json& config,
-                                    const graded& with_reference) {
-    const graded g = grade(folder, dir, config, "", "--public");
-    EXPECT_EQ(g.exit_code, with_reference.exit_code) << g.output;
-    EXPECT_EQ(with_reference.report.value("mode", ""), "reference");
-    EXPECT_EQ(g.report.value("mode", ""), "public") << g.output;
-    json a = with_reference.report, b = g.report;
-    a.erase("mode"), b.erase("mode");
-    // A check that ran into its time limit in one grading may just finish in the other, as the
-    // machine's load goes (endless_loop_in_shader's images, which llvmpipe's loop cap ends at
-    // about the limit): that says nothing of the mode, so such a check is left out of both.
-    auto timed_out = [](const json& c) {
-        return c["diagnosis"].get<std::string>().rfind("timed out", 0) == 0;
-    };
-    for (std::size_t i = 0; i < a["checks"].size() && i < b["checks"].size(); ++i)
-        if (timed_out(a["checks"][i]) || timed_out(b["checks"][i])) {
-            a["checks"][i] = b["checks"][i] = json{{"id", a["checks"][i]["id"]}, {"left out", "timed out"}};
-            a["points"] = b["points"] = a["passed"] = b["passed"] = nullptr;
-        }
-    EXPECT_EQ(a.dump(1), b.dump(1)) << "public mode graded otherwise than the reference";
+// The instructor's report of each case of the corpus (Corpus.IsWrittenAsClassesByConfig, below),
+// kept as CORPUS_REPORTS/<its folder in the class>/report.json whatever the outcome: the test
+// student_kit_corpus (tests/kit/test_kit_corpus.sh) grades the same folders with the student
+// kit's grader (public mode: the reference's and the mistake models' answers read from the golden
+// data) and expects these reports, once for all instead of a second grading per case here.
+void keep_for_the_kit(const std::string& folder_name, const fs::path& dir) {
+    const fs::path kept = fs::path(CORPUS_REPORTS) / folder_name;
+    fs::remove_all(kept); // no report of an earlier build left to compare with
+    fs::create_directories(kept);
+    if (fs::exists(dir / "report/report.json"))
+        fs::copy_file(dir / "report/report.json", kept / "report.json", fs::copy_options::overwrite_existing);
 }
 
 const json& check(const json& report, const std::string& id) {
@@ -236,23 +222,19 @@ void expect_no_misleading_words(const json& c, const json& report) {
     }
 }
 
-// Public mode is compared with the instructor's grading on every case of the corpus by the student
-// kit's test (tests/kit/test_kit.sh grades it as classes with the kit's grader and with this one,
-// once for all, instead of a second grading per case here). Here only under the sanitizers, where
-// that test does not run, on the reference and the skeleton: public mode's own code under ASan.
-bool public_mode_compared_here() {
-    return SANITIZED_BUILD;
-}
-
 class Mutant : public testing::TestWithParam<std::string> {};
 
 // Grades the case on `model` and expects it to fail exactly its own stages with its diagnosis.
-void expect_fails_its_own_stages(const json& c, const std::string& model) {
+// `dir_suffix`: told apart from the same case's folder in another test running beside it;
+// `kept_for_the_kit`: its report kept for the kit's comparison (keep_for_the_kit), on the first model.
+void expect_fails_its_own_stages(const json& c, const std::string& model, const std::string& dir_suffix = "",
+                                 bool kept_for_the_kit = true) {
     const std::string name = c["name"];
-    const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model"));
+    const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model") + dir_suffix);
     const auto before = snapshot(c);
     const fs::path folder = make_submission(c, dir);
     const graded g = grade(folder, dir, c.value("config", json()), model);
+    if (model.empty() && kept_for_the_kit) keep_for_the_kit("mutant-" + name, dir);
     if (c.contains("needs") && !protected_by(g.report, c["needs"])) {
         GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
@@ -346,6 +328,59 @@ TEST_P(MutantOnTheSecondModel, FailsExactlyItsOwnStageWithTheDiagnosis) {
 INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(second_model_cases()),
                          case_name);
 
+// The mistakes that meet a limit of the sandbox (time, memory, file size, output, exit): their
+// verdicts and diagnoses must not depend on what else the machine is doing.
+std::vector<std::string> hostile_cases() {
+    static const std::vector<std::string> limit_words{"timed out",         "ran out of memory",
+                                                      "file size limit",   "printed more than",
+                                                      "exit() or _exit()", "blocks?"};
+    std::vector<std::string> result;
+    for (const json& c : cases()["mutants"])
+        for (const std::string& word : limit_words)
+            if (c["diagnosis"].get<std::string>().find(word) != std::string::npos) {
+                result.push_back(c["name"]);
+                break;
+            }
+    return result;
+}
+
+// Processes that spin while they live, at the grader's own priority; they die with the test
+// (PR_SET_PDEATHSIG) if it crashes.
+class busy_machine {
+  public:
+    explicit busy_machine(unsigned processes) {
+        for (unsigned k = 0; k < processes; ++k) {
+            const pid_t pid = fork();
+            if (pid == 0) {
+                prctl(PR_SET_PDEATHSIG, SIGKILL);
+                volatile unsigned long spin = 0;
+                for (;;) spin = spin + 1;
+            }
+            if (pid > 0) spinners_.push_back(pid);
+        }
+    }
+    ~busy_machine() {
+        for (const pid_t pid : spinners_) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+    }
+    busy_machine(const busy_machine&) = delete;
+    busy_machine& operator=(const busy_machine&) = delete;
+
+  private:
+    std::vector<pid_t> spinners_;
+};
+
+class UnderLoad : public testing::TestWithParam<std::string> {};
+
+// Twice as many spinning processes as the machine has cores, beside the grading (and beside
+// whatever else ctest runs): the same verdicts and diagnoses as on a quiet machine, which the
+// case's own expectations are (Mutant tests them there).
+TEST_P(UnderLoad, AHostileMutantGetsItsQuietVerdict) {
+    const busy_machine busy(2 * std::max(1u, std::thread::hardware_concurrency()));
+    expect_fails_its_own_stages(find("mutants", GetParam()), "", "-under-load", false);
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, UnderLoad, testing::ValuesIn(hostile_cases()), case_name);
+
 class CorrectVariant : public testing::TestWithParam<std::string> {};
 
 TEST_P(CorrectVariant, GetsFullMarks) {
@@ -355,8 +390,8 @@ TEST_P(CorrectVariant, GetsFullMarks) {
     const auto before = snapshot(c);
     const fs::path folder = make_submission(c, dir);
     const graded g = grade(folder, dir);
+    keep_for_the_kit("correct-" + GetParam(), dir);
     EXPECT_EQ(g.exit_code, 0) << g.output;
-    if (public_mode_compared_here()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
     expect_no_side_effects(c, before, g);
     EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
     for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
@@ -424,6 +459,7 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     const fs::path dir = fresh_dir("written-apart-" + GetParam());
     const fs::path folder = make_written_apart(c, dir / "submission");
     const graded g = grade(folder, dir);
+    keep_for_the_kit("written-apart-" + GetParam(), dir);
     for (const json& result : g.report["checks"]) {
         EXPECT_NE(result["verdict"], "error") << result["id"] << ": " << result["diagnosis"];
     }
@@ -474,8 +510,8 @@ TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path folder =
         copy_submission("student/stages.cpp", "shaders/skinning.vert", dir / "submission");
     const graded g = grade(folder, dir);
+    keep_for_the_kit("skeleton", dir);
     EXPECT_EQ(g.exit_code, 1) << g.output;
-    expect_the_same_in_public_mode(folder, dir, nullptr, g);
     EXPECT_EQ(g.report["points"], 0) << g.output;
     for (const json& result : g.report["checks"]) {
         EXPECT_EQ(result["verdict"], "not implemented") << result.dump(2);
@@ -728,13 +764,14 @@ INSTANTIATE_TEST_SUITE_P(Submissions, AnotherRenderer,
                                          "translation_on_normals", "lerp_not_normalised"),
                          case_name);
 
-// The corpus as classes, for the student kit's test (tests/kit/test_kit.sh): every mutant, correct
-// variant and written-apart submission on the first model, and the skeleton, one folder each, in
-// one class folder per config they are graded with (class-0 with none; class-N with its
-// class-N.json beside it). That test grades each class with the kit's grader and with this build's
-// (--no-hidden) and expects the same reports: the kit's grader has no mistake models' code, only
-// their recorded answers. SKINNING_CORPUS_OUT names where; without it, a scratch folder that is
-// removed, and the test checks only that every case was written.
+// The corpus as classes, for the test student_kit_corpus (tests/kit/test_kit_corpus.sh): every
+// mutant, correct variant and written-apart submission on the first model, and the skeleton, one
+// folder each, named as keep_for_the_kit names its report, in one class folder per config they are
+// graded with (class-0 with none; class-N with its class-N.json beside it). That test grades each
+// class with the kit's grader and expects the reports this build's grader gave the same cases
+// (--no-hidden, in the tests above): the kit's grader has no mistake models' code, only their
+// recorded answers. SKINNING_CORPUS_OUT names where; without it, a scratch folder that is removed,
+// and the test checks only that every case was written.
 TEST(Corpus, IsWrittenAsClassesByConfig) {
     const char* wanted = std::getenv("SKINNING_CORPUS_OUT");
     const fs::path out = wanted ? fs::path(wanted) : fresh_dir("corpus");

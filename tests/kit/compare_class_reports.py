@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Compares two gradings of the same class folder, report.json by report.json: the instructor's
-grader (--no-hidden) and the student kit's (public mode, the mistake models' answers read from the
-golden data). They must agree on everything but `mode`: points, verdicts, diagnoses, details.
+"""Compares two gradings of the same submissions, report.json by report.json: the instructor's
+grader (--no-hidden; each case graded on its own by tests/test_grader_mutants.cpp, which keeps its
+report as INSTRUCTOR_OUT/<case>/report.json) and the student kit's (public mode, the mistake models'
+answers read from the golden data, graded as a class). They must agree on everything but `mode` and
+where the submission and the grader's runner were: points, verdicts, diagnoses, details.
 A check that ran into its time limit in one grading may finish in the other as the machine's load
-goes: such a check is left out of both, with the totals (as tests/test_grader_mutants.cpp did).
+goes: such a check is left out of both, with the totals.
   tests/kit/compare_class_reports.py CLASS_DIR INSTRUCTOR_OUT KIT_OUT
 Prints one line per student that differs, with the first difference, and a summary; exits 1 when
 any differs or a report is missing."""
@@ -27,9 +29,24 @@ def without_paths(value):
     return value
 
 
+def without(value, text):
+    """`value` with every string's `text` (the submission's folder) said as <submission>."""
+    if isinstance(value, str):
+        return value.replace(text, "<submission>")
+    if isinstance(value, list):
+        return [without(v, text) for v in value]
+    if isinstance(value, dict):
+        return {k: without(v, text) for k, v in value.items()}
+    return value
+
+
 def normalised(report):
     report = without_paths(report)
     report.pop("mode", None)
+    submission = report.pop("submission", None)
+    if submission:
+        report = without(report, os.path.abspath(submission))
+        report = without(report, submission)
     checks = [dict(c) for c in report.get("checks", [])]
     report["checks"] = checks
     return report

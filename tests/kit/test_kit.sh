@@ -7,8 +7,9 @@
 # check, "not implemented yet") and grades the reference's two files copied in (full marks); then
 # runs the CI templates in it as their platforms do (tests/kit/test_ci_templates.sh).
 #   tests/kit/test_kit.sh SOURCE_DIR BUILD_DIR
-# Prints the kit's size and the export time. Its temporary folders are removed when it passed, and
-# kept (their paths printed) when it did not.
+# Prints the kit's size and the export time. Its temporary folder is removed when it passed, and kept
+# (its path printed) when it did not. The unpacked and built kit stays in BUILD_DIR/student-kit,
+# where the test student_kit_corpus (tests/kit/test_kit_corpus.sh) grades the corpus with it.
 set -euo pipefail
 if [ $# -ne 2 ]; then
   echo "usage: tests/kit/test_kit.sh SOURCE_DIR BUILD_DIR" >&2
@@ -19,7 +20,9 @@ build=$(cd "$2" && pwd)
 check=$source_dir/tests/kit/check_kit_contents.sh
 test_started=$SECONDS
 out=$(mktemp -d "${TMPDIR:-/tmp}/skinning-kit-export.XXXXXX")
-unpacked=$(mktemp -d "${TMPDIR:-/tmp}/skinning-kit-student.XXXXXX")
+unpacked=$build/student-kit
+rm -rf "$unpacked"
+mkdir -m 700 "$unpacked"
 trap 'echo "test_kit: failed; left for a look: $out $unpacked"' EXIT
 fail() {
   echo "test_kit: $*"
@@ -106,8 +109,9 @@ echo "== unpack into $unpacked, build and run the commands a student is given"
 # Gradescope's setup.sh on this build instead of building a second time.
 mkdir -p "$unpacked/autograder/source"
 tar -C "$unpacked/autograder/source" -xzf "$archive"
-# The grader, when run as root, starts its children as other users: they must reach the kit.
-chmod a+rx "$unpacked"
+# Made 0700 (as root's home is): the grader, run as root, must grade a kit that other users, its
+# children's, cannot enter.
+[ "$(stat -c %a "$unpacked")" = 700 ] || fail "$unpacked is not 0700: the kit would not be tested there"
 student_kit=$unpacked/autograder/source/skinning-kit
 bash "$source_dir/tests/handout_commands.sh" "$student_kit" "$unpacked/logs"
 
@@ -155,34 +159,6 @@ cp "$source_dir/reference/stages.cpp" "$student_kit/student/stages.cpp"
 cp "$source_dir/reference/skinning.vert" "$student_kit/shaders/skinning.vert"
 grade "$unpacked/grade-reference" 0 full
 
-echo "== the kit grades the project's corpus as the instructor's grader does (--no-hidden)"
-# Every mutant, correct variant and written-apart submission, and the skeleton (tests/submissions/),
-# as classes by their configs, graded once by each grader: the kit's has no code of the mistake
-# models, only their answers in the golden data, and must name every mistake alike.
-started=$SECONDS
-corpus=$unpacked/corpus
-SKINNING_CORPUS_OUT=$corpus "$build/tests/test_grader_mutants" --gtest_filter=Corpus.IsWrittenAsClassesByConfig \
-  >"$unpacked/corpus.log" 2>&1 || { cat "$unpacked/corpus.log"; fail "the corpus could not be written"; }
-graded_classes=0
-for class in "$corpus"/class-*/; do
-  class=${class%/}
-  options=(--no-html --no-colour --jobs 2)
-  [ ! -f "$class.json" ] || options+=(--config "$class.json")
-  status=0
-  "$build/grader/grade" --class "$class" --out "$class-instructor" --no-hidden "${options[@]}" \
-    >"$class-instructor.log" 2>&1 || status=$?
-  [ "$status" -le 1 ] || { cat "$class-instructor.log"; fail "the instructor's grader could not grade $class"; }
-  status=0
-  (cd "$student_kit" && build/default/grader/grade --class "$class" --out "$class-kit" "${options[@]}") \
-    >"$class-kit.log" 2>&1 || status=$?
-  [ "$status" -le 1 ] || { cat "$class-kit.log"; fail "the kit's grader could not grade $class"; }
-  python3 "$source_dir/tests/kit/compare_class_reports.py" "$class" "$class-instructor" "$class-kit" ||
-    fail "the kit graded $class otherwise than the instructor's grader (above)"
-  graded_classes=$((graded_classes + 1))
-done
-[ "$graded_classes" -gt 0 ] || fail "no class in $corpus"
-echo "   the corpus, graded twice, in $((SECONDS - started)) s"
-
 echo "== the CI templates, on the reference's stages.cpp with the skeleton's shader (some points)"
 cp "$kit/shaders/skinning.vert" "$student_kit/shaders/skinning.vert"
 bash "$source_dir/tests/kit/test_ci_templates.sh" "$student_kit" "$out" "$source_dir" "$unpacked/ci"
@@ -191,5 +167,5 @@ echo "test_kit: the kit: $(du -sb "$kit" | cut -f1) bytes in $(find "$kit" -type
   "$(stat -c %s "$archive") bytes packed; exported in $((export_ms / 1000)).$((export_ms % 1000 / 100)) s"
 echo "test_kit: top level: $(cd "$kit" && ls -A | tr '\n' ' ')"
 trap - EXIT
-rm -rf "$out" "$unpacked"
+rm -rf "$out"
 echo "test_kit: passed in $((SECONDS - test_started)) s"

@@ -22,8 +22,9 @@ inline edited_files apply_edits(const nlohmann::json& c, const std::filesystem::
     edited_files result;
     result.files = {{"stages.cpp", read_file(source_dir / "reference/stages.cpp")},
                     {"skinning.vert", read_file(source_dir / "reference/skinning.vert")}};
-    for (const auto& [name, text] : c.value("replace", nlohmann::json::object()).items())
-        result.files.at(name) = text.get<std::string>();
+    // Kept: items() of the temporary that value() returns would outlive it.
+    const nlohmann::json replaced = c.value("replace", nlohmann::json::object());
+    for (const auto& [name, text] : replaced.items()) result.files.at(name) = text.get<std::string>();
     for (const nlohmann::json& edit : c.value("edits", nlohmann::json::array())) {
         std::string& text = result.files.at(edit["file"].get<std::string>());
         const std::string from = edit["from"], to = edit["to"];

@@ -4,8 +4,8 @@ grader (--no-hidden; each case graded on its own by tests/test_grader_mutants.cp
 report as INSTRUCTOR_OUT/<case>/report.json) and the student kit's (public mode, the mistake models'
 answers read from the golden data, graded as a class). They must agree on everything but `mode` and
 where the submission and the grader's runner were: points, verdicts, diagnoses, details.
-A check that ran into its time limit in one grading may finish in the other as the machine's load
-goes: such a check is left out of both, with the totals.
+A check that ran into a time limit in one grading may finish in the other as the machine's load goes,
+or say another CPU time: such a check is left out of both, with the totals.
   tests/kit/compare_class_reports.py CLASS_DIR INSTRUCTOR_OUT KIT_OUT
 Prints one line per student that differs, with the first difference, and a summary; exits 1 when
 any differs or a report is missing."""
@@ -52,9 +52,14 @@ def normalised(report):
     return report
 
 
+# A check that met a time limit: the CPU time it ran into, or the wall clock with the CPU time it had
+# used by then (grader/core/task_runner.cpp), which the load moves by a tenth of a second.
+LIMITS = ("timed out", "waited ")
+
+
 def leave_out_timeouts(a, b):
     for i, (x, y) in enumerate(zip(a["checks"], b["checks"])):
-        if x.get("diagnosis", "").startswith("timed out") or y.get("diagnosis", "").startswith("timed out"):
+        if x.get("diagnosis", "").startswith(LIMITS) or y.get("diagnosis", "").startswith(LIMITS):
             a["checks"][i] = b["checks"][i] = {"id": x.get("id"), "left out": "timed out"}
             for key in ("points", "passed"):
                 a[key] = b[key] = None

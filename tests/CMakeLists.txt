@@ -6,12 +6,14 @@ include(GoogleTest)
 # preprocessor definitions (such as the path of a program the test runs). SERIAL: its tests run
 # with no other test beside them (they stop or take over something every grading uses).
 # FIXTURES: ctest fixtures its tests need (golden: the golden data of public mode, below).
+# SETS_UP FIXTURE FILTER: the tests that match the gtest filter FILTER set up the ctest fixture FIXTURE
+# (what they leave behind, another test needs).
 # A program that links a library of the project runs the project's code in its own process: its
 # tests get the label in-process, and the sanitizer build (preset asan) runs those. A program that
 # links none only starts the project's programs (the grader, on submissions): those are tested in
 # the plain build, where a grading takes 1 s instead of 13, and the sanitizer build leaves them out.
 function(skinning_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "LIBS;DEFINITIONS;FIXTURES" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "LIBS;DEFINITIONS;FIXTURES;SETS_UP" ${ARGN})
   set(labels runs-programs)
   foreach(lib IN LISTS ARG_LIBS)
     if(TARGET ${lib} AND NOT lib MATCHES "::")
@@ -30,7 +32,15 @@ function(skinning_test name)
   if(ARG_FIXTURES)
     list(APPEND properties FIXTURES_REQUIRED "${ARG_FIXTURES}")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  if(ARG_SETS_UP)
+    list(GET ARG_SETS_UP 0 fixture)
+    list(GET ARG_SETS_UP 1 filter)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
+      PROPERTIES ${properties} FIXTURES_SETUP ${fixture})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${filter}" PROPERTIES ${properties})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  endif()
 endfunction()
 
 # Programs only (the grader, the compiler): the plain build runs them (see skinning_test).
@@ -50,14 +60,22 @@ skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
 # The student kit (scripts/make-kit.sh) exported from this build, checked for the solution, unpacked
 # and built from scratch; then every command of its README and of the handout, student/README.md
 # (and README.ru.md), and a grading of the skeleton and of the reference's files (minutes). The
-# plain build only.
+# plain build only. It leaves the built kit in ${CMAKE_BINARY_DIR}/student-kit (fixture student_kit).
 if(NOT SKINNING_SANITIZE)
   add_test(NAME student_kit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kit/test_kit.sh
     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   # Not alone: its build and gradings leave a core free much of the time, which the other tests fill
   # (its limits are CPU time, which the load does not change). The longest test: started first.
   set_tests_properties(student_kit PROPERTIES TIMEOUT 3600 COST 10000 LABELS "handout;kit"
-    ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;LC_ALL=C.UTF-8")
+    ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;LC_ALL=C.UTF-8" FIXTURES_SETUP student_kit)
+  # The kit's grader on the project's corpus (every mutant, correct variant, written-apart submission
+  # and the skeleton), as classes, against the reports this build's grader gave the same cases in
+  # test_grader_mutants (fixture corpus): it has only the mistake models' answers, not their code,
+  # and must grade alike (minutes; started as soon as it can: it waits for both fixtures).
+  add_test(NAME student_kit_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kit/test_kit_corpus.sh
+    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(student_kit_corpus PROPERTIES TIMEOUT 1800 COST 5000 LABELS "handout;kit"
+    ENVIRONMENT "LC_ALL=C.UTF-8" FIXTURES_REQUIRED "student_kit;corpus")
   # The preset window-only from scratch: configures without the headless libraries, builds the
   # window program alone, and that program runs and refuses what it cannot do (about a minute).
   add_test(NAME window_only_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_only_build.sh
@@ -84,8 +102,12 @@ skinning_test(test_messages LIBS grader_messages)
 skinning_test(test_layers)
 skinning_test(test_platform_results LIBS grader_report nlohmann_json::nlohmann_json)
 # SANITIZED_BUILD: the second model's gradings are left out under the sanitizers (see the test).
+# CORPUS_REPORTS: where the gradings of the corpus on the first model keep their report.json for the
+# test student_kit_corpus (below): those tests set up its fixture corpus.
 skinning_test(test_grader_mutants LIBS nlohmann_json::nlohmann_json FIXTURES golden
-  DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
+  DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>
+    CORPUS_REPORTS="${CMAKE_BINARY_DIR}/corpus-reports"
+  SETS_UP corpus "Submissions/Mutant.*:Submissions/CorrectVariant.*:Submissions/WrittenApart.*:Skeleton.*")
 # One submission graded in the test's own process (the checks under the sanitizers too).
 skinning_test(test_grading_in_process LIBS grader_grading nlohmann_json::nlohmann_json
   DEFINITIONS GRADER_RECIPE="${CMAKE_BINARY_DIR}/grader_recipe.txt" GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -138,28 +139,17 @@ graded grade(const fs::path& folder, const fs::path& dir, const json& config = n
     return {r.exit_code, r.output, report};
 }
 
-// The student kit's grader has no reference: it grades against the reference's answers recorded
-// in the golden data (grade --public), and must give the same report, all but its `mode`.
-void expect_the_same_in_public_mode(const fs::path& folder, const fs::path& dir, const json& config,
-                                    const graded& with_reference) {
-    const graded g = grade(folder, dir, config, "", "--public");
-    EXPECT_EQ(g.exit_code, with_reference.exit_code) << g.output;
-    EXPECT_EQ(with_reference.report.value("mode", ""), "reference");
-    EXPECT_EQ(g.report.value("mode", ""), "public") << g.output;
-    json a = with_reference.report, b = g.report;
-    a.erase("mode"), b.erase("mode");
-    // A check that ran into its time limit in one grading may just finish in the other, as the
-    // machine's load goes (endless_loop_in_shader's images, which llvmpipe's loop cap ends at
-    // about the limit): that says nothing of the mode, so such a check is left out of both.
-    auto timed_out = [](const json& c) {
-        return c["diagnosis"].get<std::string>().rfind("timed out", 0) == 0;
-    };
-    for (std::size_t i = 0; i < a["checks"].size() && i < b["checks"].size(); ++i)
-        if (timed_out(a["checks"][i]) || timed_out(b["checks"][i])) {
-            a["checks"][i] = b["checks"][i] = json{{"id", a["checks"][i]["id"]}, {"left out", "timed out"}};
-            a["points"] = b["points"] = a["passed"] = b["passed"] = nullptr;
-        }
-    EXPECT_EQ(a.dump(1), b.dump(1)) << "public mode graded otherwise than the reference";
+// The instructor's report of each case of the corpus (Corpus.IsWrittenAsClassesByConfig, below),
+// kept as CORPUS_REPORTS/<its folder in the class>/report.json whatever the outcome: the test
+// student_kit_corpus (tests/kit/test_kit_corpus.sh) grades the same folders with the student
+// kit's grader (public mode: the reference's and the mistake models' answers read from the golden
+// data) and expects these reports, once for all instead of a second grading per case here.
+void keep_for_the_kit(const std::string& folder_name, const fs::path& dir) {
+    const fs::path kept = fs::path(CORPUS_REPORTS) / folder_name;
+    fs::remove_all(kept); // no report of an earlier build left to compare with
+    fs::create_directories(kept);
+    if (fs::exists(dir / "report/report.json"))
+        fs::copy_file(dir / "report/report.json", kept / "report.json", fs::copy_options::overwrite_existing);
 }
 
 const json& check(const json& report, const std::string& id) {
@@ -232,30 +222,23 @@ void expect_no_misleading_words(const json& c, const json& report) {
     }
 }
 
-// Under the sanitizers a grading takes 13 s: public mode is compared there on the correct
-// solutions graded (the reference) and the skeleton only; the plain build compares every case.
-bool public_mode_left_out() {
-    return SANITIZED_BUILD;
-}
-
 class Mutant : public testing::TestWithParam<std::string> {};
 
 // Grades the case on `model` and expects it to fail exactly its own stages with its diagnosis.
 // `dir_suffix`: told apart from the same case's folder in another test running beside it;
-// `in_public_mode_too`: graded a second time as the student kit does, to compare.
+// `kept_for_the_kit`: its report kept for the kit's comparison (keep_for_the_kit), on the first model.
 void expect_fails_its_own_stages(const json& c, const std::string& model, const std::string& dir_suffix = "",
-                                 bool in_public_mode_too = true) {
+                                 bool kept_for_the_kit = true) {
     const std::string name = c["name"];
     const fs::path dir = fresh_dir(name + (model.empty() ? "" : "-second-model") + dir_suffix);
     const auto before = snapshot(c);
     const fs::path folder = make_submission(c, dir);
     const graded g = grade(folder, dir, c.value("config", json()), model);
+    if (model.empty() && kept_for_the_kit) keep_for_the_kit("mutant-" + name, dir);
     if (c.contains("needs") && !protected_by(g.report, c["needs"])) {
         GTEST_SKIP() << name << " needs " << c["needs"] << ", not in force here: " << g.report["protections"];
     }
     ASSERT_EQ(g.exit_code, 1) << g.output;
-    if (model.empty() && in_public_mode_too && !public_mode_left_out())
-        expect_the_same_in_public_mode(folder, dir, c.value("config", json()), g);
     expect_no_side_effects(c, before, g);
     expect_no_misleading_words(c, g.report);
     const std::vector<std::string> failing = c.contains("stages")
@@ -348,8 +331,9 @@ INSTANTIATE_TEST_SUITE_P(Submissions, MutantOnTheSecondModel, testing::ValuesIn(
 // The mistakes that meet a limit of the sandbox (time, memory, file size, output, exit): their
 // verdicts and diagnoses must not depend on what else the machine is doing.
 std::vector<std::string> hostile_cases() {
-    static const std::vector<std::string> limit_words{"timed out", "ran out of memory", "file size limit",
-                                                      "printed more than", "exit() or _exit()", "blocks?"};
+    static const std::vector<std::string> limit_words{"timed out",         "ran out of memory",
+                                                      "file size limit",   "printed more than",
+                                                      "exit() or _exit()", "blocks?"};
     std::vector<std::string> result;
     for (const json& c : cases()["mutants"])
         for (const std::string& word : limit_words)
@@ -406,8 +390,8 @@ TEST_P(CorrectVariant, GetsFullMarks) {
     const auto before = snapshot(c);
     const fs::path folder = make_submission(c, dir);
     const graded g = grade(folder, dir);
+    keep_for_the_kit("correct-" + GetParam(), dir);
     EXPECT_EQ(g.exit_code, 0) << g.output;
-    expect_the_same_in_public_mode(folder, dir, nullptr, g);
     expect_no_side_effects(c, before, g);
     EXPECT_EQ(g.report["points"], g.report["max_points"]) << g.output;
     for (const json& result : g.report["checks"]) EXPECT_EQ(result["verdict"], "pass") << result.dump(2);
@@ -446,6 +430,24 @@ std::vector<std::string> written_apart_names() {
     return result;
 }
 
+// The written-apart submission `c` in `folder`: its author's two files, with its edits applied.
+fs::path make_written_apart(const json& c, const fs::path& folder) {
+    fs::create_directories(folder);
+    for (const char* file : {"stages.cpp", "skinning.vert"}) {
+        std::string text =
+            read_file(written_apart / c.value("based_on", c["name"].get<std::string>()) / file);
+        for (const json& edit : c.value("edits", json::array())) {
+            if (edit["file"] != file) continue;
+            const std::string from = edit["from"];
+            const auto at = text.find(from);
+            EXPECT_NE(at, std::string::npos) << c["name"] << ": edit does not apply: " << from;
+            if (at != std::string::npos) text.replace(at, from.size(), edit["to"].get<std::string>());
+        }
+        std::ofstream(folder / file, std::ios::binary) << text;
+    }
+    return folder;
+}
+
 class WrittenApart : public testing::TestWithParam<std::string> {};
 
 TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
@@ -455,21 +457,9 @@ TEST_P(WrittenApart, IsGradedAsItsAuthorMeantIt) {
     if (!c.contains("stage") && correct_ones_left_out(GetParam()))
         GTEST_SKIP() << "the plain build grades every correct submission";
     const fs::path dir = fresh_dir("written-apart-" + GetParam());
-    const fs::path folder = dir / "submission";
-    fs::create_directories(folder);
-    for (const char* file : {"stages.cpp", "skinning.vert"}) {
-        std::string text = read_file(written_apart / c.value("based_on", GetParam()) / file);
-        for (const json& edit : c.value("edits", json::array())) {
-            if (edit["file"] != file) continue;
-            const std::string from = edit["from"];
-            const auto at = text.find(from);
-            ASSERT_NE(at, std::string::npos) << GetParam() << ": edit does not apply: " << from;
-            text.replace(at, from.size(), edit["to"].get<std::string>());
-        }
-        std::ofstream(folder / file, std::ios::binary) << text;
-    }
+    const fs::path folder = make_written_apart(c, dir / "submission");
     const graded g = grade(folder, dir);
-    if (!public_mode_left_out()) expect_the_same_in_public_mode(folder, dir, nullptr, g);
+    keep_for_the_kit("written-apart-" + GetParam(), dir);
     for (const json& result : g.report["checks"]) {
         EXPECT_NE(result["verdict"], "error") << result["id"] << ": " << result["diagnosis"];
     }
@@ -520,8 +510,8 @@ TEST(Skeleton, GetsZeroOnEveryStageAsNotImplemented) {
     const fs::path folder =
         copy_submission("student/stages.cpp", "shaders/skinning.vert", dir / "submission");
     const graded g = grade(folder, dir);
+    keep_for_the_kit("skeleton", dir);
     EXPECT_EQ(g.exit_code, 1) << g.output;
-    expect_the_same_in_public_mode(folder, dir, nullptr, g);
     EXPECT_EQ(g.report["points"], 0) << g.output;
     for (const json& result : g.report["checks"]) {
         EXPECT_EQ(result["verdict"], "not implemented") << result.dump(2);
@@ -751,7 +741,7 @@ TEST(HardCoded, PassesThePublicChecksAndFailsTheHiddenOnes) {
 class AnotherRenderer : public testing::TestWithParam<std::string> {};
 
 TEST_P(AnotherRenderer, GradesAsLlvmpipeDoes) {
-    if (public_mode_left_out()) GTEST_SKIP() << "the plain build compares the renderers";
+    if (SANITIZED_BUILD) GTEST_SKIP() << "the plain build compares the renderers";
     const bool correct = GetParam() == "reference_as_is" || GetParam().rfind("easing_", 0) == 0 ||
                          GetParam().find("per_second") != std::string::npos;
     const json& c = correct ? find("correct", GetParam()) : find("mutants", GetParam());
@@ -782,5 +772,56 @@ INSTANTIATE_TEST_SUITE_P(Submissions, AnotherRenderer,
                          testing::Values("reference_as_is", "easing_sine", "two_poses_per_second",
                                          "translation_on_normals", "lerp_not_normalised"),
                          case_name);
+
+// The corpus as classes, for the test student_kit_corpus (tests/kit/test_kit_corpus.sh): every
+// mutant, correct variant and written-apart submission on the first model, and the skeleton, one
+// folder each, named as keep_for_the_kit names its report, in one class folder per config they are
+// graded with (class-0 with none; class-N with its class-N.json beside it). That test grades each
+// class with the kit's grader and expects the reports this build's grader gave the same cases
+// (--no-hidden, in the tests above): the kit's grader has no mistake models' code, only their
+// recorded answers. SKINNING_CORPUS_OUT names where; without it, a scratch folder that is removed,
+// and the test checks only that every case was written.
+TEST(Corpus, IsWrittenAsClassesByConfig) {
+    const char* wanted = std::getenv("SKINNING_CORPUS_OUT");
+    const fs::path out = wanted ? fs::path(wanted) : fresh_dir("corpus");
+    std::vector<json> configs{nullptr};
+    std::size_t written = 0;
+    const auto class_of = [&](const json& config) {
+        auto at = std::find(configs.begin(), configs.end(), config);
+        if (at == configs.end()) {
+            configs.push_back(config);
+            at = configs.end() - 1;
+            std::ofstream(out / ("class-" + std::to_string(at - configs.begin()) + ".json"))
+                << config.dump(1);
+        }
+        return out / ("class-" + std::to_string(at - configs.begin()));
+    };
+    const auto add = [&](const json& c, const std::string& prefix) {
+        const fs::path scratch = fresh_dir("corpus-case");
+        const fs::path made = make_submission(c, scratch);
+        const fs::path folder = class_of(c.value("config", json())) / (prefix + c["name"].get<std::string>());
+        fs::create_directories(folder.parent_path());
+        fs::remove_all(folder);
+        fs::copy(made, folder, fs::copy_options::recursive);
+        fs::remove_all(scratch);
+        ++written;
+    };
+    for (const json& c : cases()["mutants"]) add(c, "mutant-");
+    for (const json& c : cases()["correct"]) add(c, "correct-");
+    for (const json& c : written_apart_cases()) {
+        make_written_apart(c, class_of(nullptr) / ("written-apart-" + c["name"].get<std::string>()));
+        ++written;
+    }
+    copy_submission("student/stages.cpp", "shaders/skinning.vert", class_of(nullptr) / "skeleton");
+    ++written;
+    std::size_t found = 0;
+    for (std::size_t k = 0; k < configs.size(); ++k)
+        for (const auto& entry : fs::directory_iterator(out / ("class-" + std::to_string(k))))
+            found += entry.is_directory();
+    EXPECT_EQ(found, written);
+    EXPECT_EQ(written,
+              cases()["mutants"].size() + cases()["correct"].size() + written_apart_cases().size() + 1);
+    if (!wanted && !HasFailure()) fs::remove_all(out);
+}
 
 } // namespace

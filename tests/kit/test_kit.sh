@@ -7,8 +7,9 @@
 # check, "not implemented yet") and grades the reference's two files copied in (full marks); then
 # runs the CI templates in it as their platforms do (tests/kit/test_ci_templates.sh).
 #   tests/kit/test_kit.sh SOURCE_DIR BUILD_DIR
-# Prints the kit's size and the export time. Its temporary folders are removed when it passed, and
-# kept (their paths printed) when it did not.
+# Prints the kit's size and the export time. Its temporary folder is removed when it passed, and kept
+# (its path printed) when it did not. The unpacked and built kit stays in BUILD_DIR/student-kit,
+# where the test student_kit_corpus (tests/kit/test_kit_corpus.sh) grades the corpus with it.
 set -euo pipefail
 if [ $# -ne 2 ]; then
   echo "usage: tests/kit/test_kit.sh SOURCE_DIR BUILD_DIR" >&2
@@ -19,7 +20,9 @@ build=$(cd "$2" && pwd)
 check=$source_dir/tests/kit/check_kit_contents.sh
 test_started=$SECONDS
 out=$(mktemp -d "${TMPDIR:-/tmp}/skinning-kit-export.XXXXXX")
-unpacked=$(mktemp -d "${TMPDIR:-/tmp}/skinning-kit-student.XXXXXX")
+unpacked=$build/student-kit
+rm -rf "$unpacked"
+mkdir -m 700 "$unpacked"
 trap 'echo "test_kit: failed; left for a look: $out $unpacked"' EXIT
 fail() {
   echo "test_kit: $*"
@@ -47,7 +50,7 @@ for path in README.md CMakeLists.txt CMakePresets.json .clang-format .gitignore 
   [ -s "$kit/$path" ] || fail "the kit has no $path"
 done
 for path in reference tests bench tools slides/slides.tex assets/short_human scripts/main.sh scripts/test.sh \
-  student/KIT_README.md .ci .git; do
+  student/KIT_README.md .ci .git grader/instructor_only; do
   [ ! -e "$kit/$path" ] || fail "the kit must not have $path"
 done
 cmp -s "$kit/README.md" "$source_dir/student/KIT_README.md" || fail "the kit's README.md is not student/KIT_README.md"
@@ -74,6 +77,18 @@ expect_violation "3 lines of reference/stages.cpp" "^check_kit_contents: student
 cp -a "$kit" "$contaminated"
 grep -A3 'vec3 skinned_position' "$source_dir/reference/skinning.vert" >"$contaminated/shaders/solution.glsl"
 expect_violation "3 lines of reference/skinning.vert" "^check_kit_contents: shaders/solution.glsl:1: 3 lines of"
+# The mistake models' code (grader/instructor_only/): the folder itself, a file of it moved into the
+# kit's grader, and one of its functions defined elsewhere under its own name.
+cp -a "$kit" "$contaminated"
+cp -a "$source_dir/grader/instructor_only" "$contaminated/grader/"
+expect_violation "grader/instructor_only/" "^check_kit_contents: grader/instructor_only/: the mistake models' code"
+cp -a "$kit" "$contaminated"
+cp "$source_dir/grader/instructor_only/blend_ways.cpp" "$contaminated/grader/checks/helpers.cpp"
+expect_violation "a file of grader/instructor_only/ moved" "^check_kit_contents: grader/checks/helpers.cpp:[0-9]*: 3 lines of"
+cp -a "$kit" "$contaminated"
+printf 'glm::quat slerp_long_way(const glm::quat& a, const glm::quat& b, float t) {\n    return a;\n}\n' \
+  >>"$contaminated/grader/checks/compare.cpp"
+expect_violation "a mistake model's function" "^check_kit_contents: grader/checks/compare.cpp:[0-9]*: defines slerp_long_way()"
 # Compiled code under a harmless name: the reference's libstages.so when this build has it.
 cp -a "$kit" "$contaminated"
 elf=$build/grader/reference/libstages.so
@@ -94,8 +109,8 @@ echo "== unpack into $unpacked, build and run the commands a student is given"
 # Gradescope's setup.sh on this build instead of building a second time.
 mkdir -p "$unpacked/autograder/source"
 tar -C "$unpacked/autograder/source" -xzf "$archive"
-# Left 0700, as mktemp -d made it (and as root's home is): the grader, run as root, must grade a kit
-# that other users, its children's, cannot enter.
+# Made 0700 (as root's home is): the grader, run as root, must grade a kit that other users, its
+# children's, cannot enter.
 [ "$(stat -c %a "$unpacked")" = 700 ] || fail "$unpacked is not 0700: the kit would not be tested there"
 student_kit=$unpacked/autograder/source/skinning-kit
 bash "$source_dir/tests/handout_commands.sh" "$student_kit" "$unpacked/logs"
@@ -152,5 +167,5 @@ echo "test_kit: the kit: $(du -sb "$kit" | cut -f1) bytes in $(find "$kit" -type
   "$(stat -c %s "$archive") bytes packed; exported in $((export_ms / 1000)).$((export_ms % 1000 / 100)) s"
 echo "test_kit: top level: $(cd "$kit" && ls -A | tr '\n' ' ')"
 trap - EXIT
-rm -rf "$out" "$unpacked"
+rm -rf "$out"
 echo "test_kit: passed in $((SECONDS - test_started)) s"

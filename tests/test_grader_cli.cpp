@@ -211,8 +211,21 @@ TEST_F(GraderMisuse, ConfigThatCannotBeRead) {
                    {dir_.string() + ": a folder, not a config file"});
 }
 
+// Whether a user other than the file's owner may pass every folder above `file` (a clone in
+// root's home or a mktemp -d folder: not).
+bool others_may_reach(const fs::path& file) {
+    for (fs::path p = fs::absolute(file).parent_path(); !p.empty(); p = p.parent_path()) {
+        struct stat s {};
+        if (stat(p.c_str(), &s) != 0 || !(s.st_mode & S_IXOTH)) return false;
+        if (p == p.root_path()) break;
+    }
+    return true;
+}
+
 TEST_F(GraderMisuse, ConfigWithoutReadPermission) {
     // Root reads a file whatever its permissions: the grader then runs as nobody.
+    if (geteuid() == 0 && !others_may_reach(GRADE_PROGRAM))
+        GTEST_SKIP() << GRADE_PROGRAM << " lies in a folder nobody may not enter: it cannot run as nobody";
     const fs::path locked = write_file(dir_ / "locked.json", "{}");
     fs::permissions(locked, fs::perms::none);
     expect_refused({folder_.string(), "--config", locked.string()}, cannot_run,

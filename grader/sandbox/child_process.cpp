@@ -115,7 +115,8 @@ bool kill_leftovers(int user_id) {
     if (getppid() != grader) _exit(125); // the grader died before that
     // Per process, a second past the limit of the whole tree that the grader watches: SIGXCPU for
     // a process that spins where the grader could not see it in time.
-    set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds) + 1, static_cast<rlim_t>(limits.cpu_seconds) + 2);
+    set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds) + 1,
+              static_cast<rlim_t>(limits.cpu_seconds) + 2);
     if (limits.memory_bytes > 0 && !limits.sanitized) set_limit(RLIMIT_AS, limits.memory_bytes);
     // RLIMIT_NPROC counts every process of the user: only a user of the child's own makes it a
     // limit of the child (for the grader's own user it could be below what its desktop runs). A
@@ -151,7 +152,7 @@ class cpu_watch {
 
     // Before the tree is killed: what it used, and how long it stood waiting for a processor.
     void last_look(child_outcome& outcome) const {
-        const tree_times t = measure_tree(root_);
+        const tree_times t = measure_tree(root_, true);
         outcome.cpu_seconds = std::max(outcome.cpu_seconds, t.cpu_seconds);
         outcome.waiting_seconds = t.waiting_seconds;
     }
@@ -314,7 +315,8 @@ child_outcome run_child(const std::vector<std::string>& argv, const std::string&
     }
     kill(-pid, SIGKILL); // whatever it left behind in its group
     // What it and the children it reaped used (bubblewrap reaps the program inside it).
-    outcome.cpu_seconds = std::max(outcome.cpu_seconds, seconds_of(usage.ru_utime) + seconds_of(usage.ru_stime));
+    outcome.cpu_seconds =
+        std::max(outcome.cpu_seconds, seconds_of(usage.ru_utime) + seconds_of(usage.ru_stime));
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) outcome.cpu_limit = true;
     if (slot >= 0) running[slot] = 0;
     if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);

@@ -68,7 +68,7 @@ double waiting_seconds(pid_t pid) {
 
 } // namespace
 
-tree_times measure_tree(pid_t root) {
+tree_times measure_tree(pid_t root, bool with_waiting) {
     std::map<pid_t, process_stat> all;
     if (DIR* proc = opendir("/proc")) {
         while (const dirent* entry = readdir(proc)) {
@@ -91,7 +91,7 @@ tree_times measure_tree(pid_t root) {
     tree_times times;
     for (pid_t pid : members) {
         times.cpu_seconds += all[pid].cpu_seconds;
-        times.waiting_seconds += waiting_seconds(pid);
+        if (with_waiting) times.waiting_seconds += waiting_seconds(pid);
     }
     times.processes = static_cast<int>(members.size());
     return times;

@@ -16,6 +16,8 @@ struct tree_times {
 
 // The process `root` and its descendants (by parent, whatever session or group they moved to).
 // A snapshot: what ended and was not reaped by one of them is not counted.
-tree_times measure_tree(pid_t root);
+// `with_waiting`: also read every thread's schedstat (a file per thread), which only the last look
+// before a timeout needs.
+tree_times measure_tree(pid_t root, bool with_waiting = false);
 
 } // namespace grader

@@ -41,6 +41,7 @@ developer_packages=(
   python3-yaml          # the tests read the CI templates (ci/) as the platforms parse them
   clang-14 libclang-rt-14-dev  # the fuzz preset: clang++-14 and its libFuzzer and sanitizer runtimes
   libc++-14-dev libc++abi-14-dev  # the window program compiled with LLVM's standard library, as on macOS
+  ccache                # scripts/test.sh: the kit's build takes the default build's compiles
 )
 student_only=false
 [ -d "$(dirname "$0")/../tests" ] || student_only=true

@@ -26,9 +26,26 @@ quietly() { "$@" >/dev/null; }
 print_phases() {
   echo "== time of each phase"
   printf '%s\n' "${phases[@]}"
+  if [ "${CMAKE_CXX_COMPILER_LAUNCHER:-}" = ccache ]; then
+    echo "== the compiler cache"
+    ccache --show-stats | grep -E '^ *(Hits|Misses|Uncacheable)'
+  fi
 }
 
 phase install scripts/install-deps.sh --slides # TeX too: the test suite builds the slides
+# One compiler cache for this run, in the build folder (a fresh clone starts it empty). The kit's
+# test builds the kit from its own copy of the sources (tests/kit/test_kit.sh), and the window-only
+# test the window program: compiles the default build has just done, which they take from the
+# cache. Paths are taken relative to the project (the kit's build lies at the same depth below
+# the kit as the project's below the project), and the build folder is not hashed. The locale is
+# the tests' own (tests/CMakeLists.txt) from the start: ccache hashes LANG and LC_ALL, so a build
+# under another locale than the kit's shares nothing with it.
+export LC_ALL=C.UTF-8
+if command -v ccache >/dev/null; then
+  export CCACHE_DIR=${CCACHE_DIR:-$PWD/build/ccache} CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=1
+  export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
+  export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache} CMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER:-ccache}
+fi
 # The gradings of the tests leave the image service running (grader/README.md): stop it at the end.
 trap 'print_phases; pkill -f "^$PWD/build/[a-z]+/grader/grader_image_service " || true' EXIT
 for preset in default asan fuzz; do

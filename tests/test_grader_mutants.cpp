@@ -126,7 +126,7 @@ graded grade(const fs::path& folder, const fs::path& dir, const json& config = n
     // The hidden checks (grader/config/hidden.json) have tests of their own (HardCoded, below):
     // here they would only triple the time of every grading.
     std::string options = " --no-hidden" + (extra_options.empty() ? "" : " " + extra_options);
-    if (!model.empty()) options = " --model " + quoted((source_dir / model).string());
+    if (!model.empty()) options += " --model " + quoted((source_dir / model).string());
     if (!config.is_null()) {
         std::ofstream(dir / "config.json") << config.dump();
         options += " --config " + quoted((dir / "config.json").string());

@@ -95,7 +95,7 @@ target_link_libraries(grader_report_model PUBLIC grader_messages grader_base)
 add_subdirectory(report)
 
 # Everything below the top layer (grading/) and above base/: the layers runner, sandbox, submission, core,
-# images, checks, golden and intake, in the order in which they may include each other
+# images, checks, golden, intake and similarity, in the order in which they may include each other
 # (tests/test_layers.cpp holds it).
 add_library(grader_core STATIC
   core/config.cpp
@@ -124,6 +124,8 @@ add_library(grader_core STATIC
   sandbox/child_process.cpp
   sandbox/process_tree.cpp
   sandbox/sandbox.cpp
+  similarity/compare_submissions.cpp
+  similarity/sim_output.cpp
   submission/build_stages.cpp
   submission/submission.cpp
 )
@@ -180,6 +182,7 @@ add_library(grader_grading STATIC
   grading/class_grading.cpp
   grading/grade.cpp
   grading/hidden_checks.cpp
+  grading/watch.cpp
 )
 target_link_libraries(grader_grading PUBLIC grader_core grader_report)
 

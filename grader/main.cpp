@@ -1,12 +1,13 @@
 // grade: grades a submission of the skeletal-animation practice against the reference.
 // See grader/README.md for the flags, the config, the reports and the exit codes.
 
-#include "grading/class_grading.hpp"
 #include "base/fingerprint.hpp"
-#include "grading/grade.hpp"
-#include "grading/hidden_checks.hpp"
 #include "base/memory_reuse.hpp"
 #include "golden/golden_source.hpp"
+#include "grading/class_grading.hpp"
+#include "grading/grade.hpp"
+#include "grading/hidden_checks.hpp"
+#include "grading/watch.hpp"
 #include "images/image_plugin.hpp"
 #include "intake/class_input.hpp"
 #include "messages/language.hpp"
@@ -18,6 +19,7 @@
 #include "report/html_report.hpp"
 #include "report/prairielearn_results.hpp"
 #include "report/report_files.hpp"
+#include "similarity/compare_submissions.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -28,6 +30,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string_view>
 #include <thread>
 #include <unistd.h>
@@ -75,6 +78,17 @@ are the platforms' grade imports for the students their downloads named.
   --html          also write report.html, with the animation strip (about 0.4 s more); with
                   --class the default, with index.html for the class
   --no-html       with --class: no HTML report (and no strip to draw)
+  --similarity    with --class: also compare every pair of submissions' stages.cpp and
+                  skinning.vert (Debian's similarity-tester), the skeleton's code left out,
+                  and list the pairs that look copied in class.json and index.html
+  --similarity-threshold PERCENT
+                  list a pair when one has at least PERCENT of its own code in the other
+                  (default: 80)
+  --similarity-base DIR
+                  the skeleton the students were given: DIR/stages.cpp and DIR/skinning.vert
+                  (default: this project's student/stages.cpp and shaders/skinning.vert)
+  --watch         grade, then grade again each time stages.cpp or skinning.vert is saved,
+                  saying what changed (on a terminal, the report redrawn); Ctrl-C stops
   --no-colour     plain console output even on a terminal
   --lang ru|en    the language of the reports and messages (default: the locale's, LC_ALL,
                   LC_MESSAGES or LANG; English where it is neither)
@@ -98,6 +112,9 @@ struct arguments {
     fs::path folder, class_dir, config, model, out = "grade-report", golden, write_golden;
     fs::path gradescope, prairielearn, classroom; // the platforms' results files, when asked for
     bool public_mode = false, no_hidden = false, force = false, score_line = false;
+    bool similarity = false, watch = false;
+    int similarity_threshold = 80;
+    fs::path similarity_base;
     int html = -1; // --html 1, --no-html 0; -1: the default, an HTML report for a class only
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
     double max_grade = 0;
@@ -154,7 +171,23 @@ arguments parse(int argc, char** argv) {
             a.assignment = value();
         else if (arg == "--force")
             a.force = true;
-        else if (arg == "--html")
+        else if (arg == "--similarity")
+            a.similarity = true;
+        else if (arg == "--watch")
+            a.watch = true;
+        else if (arg == "--similarity-threshold") {
+            const std::string n = value();
+            char* end = nullptr;
+            const long parsed = std::strtol(n.c_str(), &end, 10);
+            if (*end != '\0' || !std::isdigit(static_cast<unsigned char>(n[0])) || parsed < 1 || parsed > 100)
+                throw std::invalid_argument(grader::tr(
+                    "--similarity-threshold needs a whole percentage from 1 to 100, not '{0}'", {n}));
+            a.similarity_threshold = static_cast<int>(parsed);
+            a.similarity = true;
+        } else if (arg == "--similarity-base") {
+            a.similarity_base = value();
+            a.similarity = true;
+        } else if (arg == "--html")
             a.html = 1;
         else if (arg == "--no-html")
             a.html = 0;
@@ -194,6 +227,14 @@ arguments parse(int argc, char** argv) {
     if (!a.class_dir.empty() && (!a.gradescope.empty() || !a.prairielearn.empty() || !a.classroom.empty()))
         throw std::invalid_argument(
             grader::tr("--gradescope, --prairielearn and --classroom grade one submission, not --class"));
+    if (a.watch && (!a.class_dir.empty() || !a.write_golden.empty() || !a.gradescope.empty() ||
+                    !a.prairielearn.empty() || !a.classroom.empty() || a.score_line))
+        throw std::invalid_argument(grader::tr(
+            "--watch grades one submission as it is edited: not with --class, --write-golden or a platform's "
+            "results"));
+    if (a.similarity && a.class_dir.empty())
+        throw std::invalid_argument(
+            grader::tr("--similarity compares the submissions of a class: give --class DIR"));
     if (!a.write_golden.empty() &&
         (!a.folder.empty() || !a.class_dir.empty() || a.public_mode || !a.golden.empty()))
         throw std::invalid_argument(grader::tr(
@@ -429,6 +470,26 @@ int main(int argc, char** argv) {
         if (args.class_dir.empty())
             request.work = args.folder.empty() ? grader::working_tree_submission(source)
                                                : grader::find_submission(args.folder, args.out);
+        std::optional<grader::similarity_settings> similarity;
+        if (args.similarity) {
+            if (const std::string problem = grader::similarity_tool_problem(); !problem.empty())
+                throw grader::grader_error(problem);
+            similarity.emplace();
+            similarity->threshold = args.similarity_threshold;
+            const fs::path base_stages = args.similarity_base.empty() ? source / "student/stages.cpp"
+                                                                      : args.similarity_base / "stages.cpp";
+            const fs::path base_shader = args.similarity_base.empty()
+                                             ? source / "shaders/skinning.vert"
+                                             : args.similarity_base / "skinning.vert";
+            for (const fs::path& file : {base_stages, base_shader})
+                if (!fs::is_regular_file(file))
+                    throw grader::grader_error(
+                        grader::tr("--similarity-base: no {0} (the skeleton's file, whose code every "
+                                   "student was given)",
+                                   {file.string()}));
+            similarity->base_stages_cpp = fs::absolute(base_stages).string();
+            similarity->base_vertex_shader = fs::absolute(base_shader).string();
+        }
         grader::class_listing class_listing; // before the reports' folder is made: a wrong --class makes none
         if (!args.class_dir.empty()) class_listing = grader::open_class(args.class_dir, args.out);
         make_out_folder(request.out_dir);
@@ -436,10 +497,18 @@ int main(int argc, char** argv) {
         if (!args.class_dir.empty())
             return grader::grade_class(request, class_listing, {args.max_grade, args.assignment, now_text()},
                                        html, args.out, args.jobs, args.force, isatty(STDOUT_FILENO) != 0,
-                                       std::cout)
+                                       std::cout, similarity ? &*similarity : nullptr)
                        ? all_passed
                        : some_failed;
 
+        if (args.watch)
+            return grader::watch_and_grade(
+                request,
+                [&] {
+                    return args.folder.empty() ? grader::working_tree_submission(source)
+                                               : grader::find_submission(args.folder, args.out);
+                },
+                {isatty(STDOUT_FILENO) != 0, args.colour, html}, std::cout);
         const grader::grade_report report = grader::grade(request);
         grader::write_console(std::cout, report, args.colour);
         grader::write_reports(report, args.out);

@@ -26,11 +26,13 @@ packages=(
   xvfb xauth            # a virtual X server: the window without a display, and the window test
   bubblewrap            # the grader confines student code with it
 )
-# The instructor's importer of rigged characters (tools/model_import), which the kit leaves out.
+# The instructor's tools the kit leaves out: the importer of rigged characters (tools/model_import), and
+# the similarity check of a class.
 instructor_packages=(
   libtinygltf-dev       # glTF 2.0 (.gltf, .glb)
   libassimp-dev         # FBX and Collada, Mixamo's formats
   assimp-utils          # the assimp program: a second reader of what export-gltf writes, and FBX for the tests
+  similarity-tester     # grade --class --similarity: sim_c++ and sim_c compare the submissions
 )
 # The developers' tools: the tests, the benchmarks and the fuzzers, none of which is in the kit.
 developer_packages=(

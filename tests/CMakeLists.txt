@@ -124,6 +124,11 @@ skinning_test(test_grading_in_process LIBS grader_grading nlohmann_json::nlohman
 skinning_test(test_grader_config LIBS grader_core)
 skinning_test(test_golden_data LIBS grader_core)
 skinning_test(test_grader_timing LIBS grader_core)
+# grade --watch with files saved as editors save them (a minute: several gradings).
+skinning_test(test_watch DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>"
+  GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
+# The similarity check of a class with the real tester (similarity-tester), in the test's own process.
+skinning_test(test_similarity LIBS grader_core)
 skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json PkgConfig::ARCHIVE
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_intake LIBS grader_core PkgConfig::ARCHIVE)

@@ -97,6 +97,77 @@ TEST(ClassGrading, GradesEveryFolderAndSumsUp) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// --similarity: class.json lists the disguised copy (tests/submissions/similarity/) with what it was
+// copied from, and not the solution written apart; used wrongly, or without the tester, it says so
+// before anything is graded.
+TEST(ClassGrading, SimilarityListsTheCopyInClassJsonAndIsRefusedWhereItCannotRun) {
+    const fs::path source = SKINNING_SOURCE_DIR;
+    const test_support::temp_folder dir("skinning-class-similarity");
+    const fs::path class_dir = dir.path / "class";
+    for (const auto& [student, folder] : std::vector<std::pair<std::string, fs::path>>{
+             {"alice", "tests/submissions/written_apart/ok_mat4"},
+             {"Борис", "tests/submissions/similarity/copied_ok_mat4"},
+             {"clara", "tests/submissions/written_apart/ok_own_slerp"}}) {
+        fs::create_directories(class_dir / student);
+        for (const char* file : {"stages.cpp", "skinning.vert"})
+            fs::copy_file(source / folder / file, class_dir / student / file);
+    }
+    const std::string grade =
+        quoted(GRADE_PROGRAM) + " --no-hidden --no-html --class " + quoted(class_dir.string());
+    const auto r =
+        test_support::run_program(grade + " --similarity --out " + quoted((dir.path / "out").string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output; // all three are correct
+    EXPECT_NE(r.output.find("Similarity: 3 of 3 submissions compared; pairs at 80 % or more: 2 (class.json)"),
+              std::string::npos)
+        << r.output;
+    const auto all = nlohmann::json::parse(read_file(dir.path / "out/class.json"));
+    const auto& similarity = all["similarity"];
+    EXPECT_EQ(similarity["threshold"], 80);
+    EXPECT_EQ(similarity["submissions"], 3);
+    EXPECT_EQ(similarity["base"]["stages.cpp"], fs::absolute(source / "student/stages.cpp").string());
+    ASSERT_EQ(similarity["pairs"].size(), 2u) << similarity.dump(1);
+    std::vector<std::string> files;
+    for (const auto& pair : similarity["pairs"]) {
+        EXPECT_EQ(pair["a"], "alice");
+        EXPECT_EQ(pair["b"], "Борис");
+        EXPECT_GE(pair["share"].get<int>(), 95);
+        EXPECT_EQ(pair["share"], std::max(pair["a_share"].get<int>(), pair["b_share"].get<int>()));
+        ASSERT_FALSE(pair["passages"].empty());
+        EXPECT_GT(pair["passages"][0]["tokens"].get<int>(), 24);
+        files.push_back(pair["file"]);
+    }
+    std::sort(files.begin(), files.end());
+    EXPECT_EQ(files, (std::vector<std::string>{"skinning.vert", "stages.cpp"}));
+    // Without it, class.json has no such part.
+    const auto plain = test_support::run_program(grade + " --out " + quoted((dir.path / "plain").string()));
+    EXPECT_FALSE(nlohmann::json::parse(read_file(dir.path / "plain/class.json")).contains("similarity"));
+
+    // Wrong use: a usage error (2), nothing graded.
+    for (const std::string& wrong :
+         {quoted(GRADE_PROGRAM) + " --similarity " + quoted(class_dir.string() + "/alice"),
+          grade + " --similarity-threshold 0", grade + " --similarity-threshold 80%"}) {
+        const auto refused =
+            test_support::run_program(wrong + " --out " + quoted((dir.path / "wrong").string()));
+        EXPECT_EQ(refused.exit_code, 2) << wrong << "\n" << refused.output;
+        EXPECT_NE(refused.output.find("--similarity"), std::string::npos) << refused.output;
+    }
+    EXPECT_FALSE(fs::exists(dir.path / "wrong"));
+    // A base without the skeleton's files, and a machine without the tester: the grader cannot run (3),
+    // says what is missing, and grades nobody.
+    const auto no_base = test_support::run_program(grade + " --similarity-base " + quoted(dir.path.string()) +
+                                                   " --out " + quoted((dir.path / "no-base").string()));
+    EXPECT_EQ(no_base.exit_code, 3) << no_base.output;
+    EXPECT_NE(no_base.output.find("--similarity-base: no " + (dir.path / "stages.cpp").string()),
+              std::string::npos)
+        << no_base.output;
+    const auto no_tool =
+        test_support::run_program("PATH=" + quoted(dir.path.string()) + " " + grade + " --similarity --out " +
+                                  quoted((dir.path / "no-tool").string()));
+    EXPECT_EQ(no_tool.exit_code, 3) << no_tool.output;
+    EXPECT_NE(no_tool.output.find("apt install similarity-tester"), std::string::npos) << no_tool.output;
+    EXPECT_FALSE(fs::exists(dir.path / "no-tool/alice"));
+}
+
 // A class as Moodle and Canvas hand it out: Moodle's "Download all submissions" zip (a folder per
 // student, a zip inside one, a hostile archive in another) and Canvas's flat files (late, renamed
 // on a second upload). Names and ids come from the platforms' names, the gradebook imports have

@@ -100,8 +100,9 @@ TEST(HtmlReport, EveryImageLoadsAndTheClassTableSortsInChromium) {
         fs::copy_file(files.first, class_dir / name / "stages.cpp");
         fs::copy_file(files.second, class_dir / name / "skinning.vert");
     }
+    // With the similarity check: ann's and cy d's stages.cpp are the same file.
     const auto graded =
-        test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --class " +
+        test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --similarity --class " +
                                   quoted(class_dir.string()) + " --out " + quoted(out.string()));
     ASSERT_EQ(graded.exit_code, 1) << graded.output;
     ASSERT_TRUE(fs::exists(out / "index.html")) << graded.output;
@@ -131,6 +132,25 @@ TEST(HtmlReport, EveryImageLoadsAndTheClassTableSortsInChromium) {
     EXPECT_EQ(names(index["points_down"]), (std::vector<std::string>{"ann", "cy d", "bob"}));
     EXPECT_EQ(names(index["student_up"]), (std::vector<std::string>{"ann", "bob", "cy d"}));
     EXPECT_EQ(names(index["status_up"]), (std::vector<std::string>{"bob", "cy d", "ann"})); // failed first
+    // The similarity section: one pair, ann's and cy d's stages.cpp, linked to both pages, with the
+    // shared code side by side in two columns of like width.
+    ASSERT_EQ(index["similarity"].size(), 1u) << index.dump();
+    const auto& pair = index["similarity"][0];
+    EXPECT_NE(pair["summary"].get<std::string>().find("100 % ann — cy d, stages.cpp"), std::string::npos)
+        << pair;
+    EXPECT_EQ(pair["links"],
+              (nlohmann::json{(out / "ann/report.html").string(), (out / "cy d/report.html").string()}));
+    ASSERT_FALSE(pair["passages"].empty());
+    for (const auto& passage : pair["passages"]) {
+        EXPECT_EQ(passage["a"], passage["b"]); // the same file: the same lines on both sides
+        EXPECT_NEAR(passage["widths"][0].get<double>(), passage["widths"][1].get<double>(), 2.0);
+        EXPECT_GT(passage["widths"][0].get<double>(), 300.0);
+    }
+    // The skeleton's code is not shown: the longest passage starts in compose_pose's body, below the
+    // signature every student was given.
+    const std::string longest = pair["passages"][0]["a"];
+    EXPECT_NE(longest.find("result[parent] * pose[i]"), std::string::npos) << pair;
+    EXPECT_EQ(longest.find("compose_pose("), std::string::npos) << pair;
 
     // The screenshots, for people: the index, and the page of the student with a wrong shader.
     screenshot(dir.path / "profile", "file://" + (out / "index.html").string(), "index.png", 1200, 3000);

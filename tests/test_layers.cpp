@@ -34,6 +34,7 @@ const std::vector<std::string> grader_layers = {
     "golden",     // the reference's answers for public mode
     "instructor_only", // the mistake models' code: the stages' answers, left out of the student kit
     "intake",     // what a class folder holds
+    "similarity", // which submissions of a class look copied
     "report",     // the report writers
     "grading",    // one submission, its hidden checks, a class: the top
 };

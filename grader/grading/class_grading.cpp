@@ -8,6 +8,8 @@
 #include "report/html_report.hpp"
 #include "report/json_report.hpp"
 #include "report/report_files.hpp"
+#include "sandbox/sandbox.hpp"
+#include "similarity/compare_submissions.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +21,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace grader {
@@ -111,10 +114,12 @@ std::string progress_bar(std::size_t done, std::size_t total, std::size_t failin
 // how many of those did not pass (on a terminal, a progress bar instead). The reports come back
 // in the order of `folders`. A grader error (the reference failed, a disk full) stops the batch
 // after the gradings under way.
+// `gathered_folders` gets where each submission's files were looked for.
 std::vector<grade_report> grade_all(const grade_request& request, const std::vector<class_entry>& folders,
                                     bool html, const fs::path& out, unsigned jobs, bool force, bool terminal,
-                                    std::ostream& progress) {
+                                    std::ostream& progress, std::vector<fs::path>& gathered_folders) {
     std::vector<grade_report> reports(folders.size());
+    gathered_folders.assign(folders.size(), fs::path());
     std::atomic<std::size_t> next{0};
     std::mutex done_mutex;
     std::size_t done = 0, failing = 0, reused_count = 0;
@@ -132,6 +137,7 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
                 own.out_dir = out / name;
                 fs::create_directories(own.out_dir);
                 const gathered work = gather_submission(folders[k], own.out_dir / "submission");
+                if (work.problem.empty()) gathered_folders[k] = work.folder;
                 // Written after the reports: a batch stopped in between grades this one again.
                 const fs::path key_file = own.out_dir / ".grading-key";
                 const std::string key = grading_key(request, work);
@@ -181,18 +187,51 @@ std::vector<grade_report> grade_all(const grade_request& request, const std::vec
     return reports;
 }
 
+// Each submission's two files where they were found; none for one that has not both.
+std::vector<compared_submission> files_to_compare(const std::vector<class_entry>& entries,
+                                                  const std::vector<fs::path>& folders) {
+    std::vector<compared_submission> files;
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        compared_submission s{entries[k].key, {}, {}};
+        try {
+            if (!folders[k].empty()) {
+                const submission work = find_submission(folders[k]);
+                s.stages_cpp = work.stages_cpp;
+                s.vertex_shader = work.vertex_shader;
+            }
+        } catch (const grader_error&) {
+        }
+        files.push_back(s);
+    }
+    return files;
+}
+
 } // namespace
 
 bool grade_class(const grade_request& request, const class_listing& listing,
                  const gradebook_settings& gradebook, bool html, const fs::path& out, unsigned jobs,
-                 bool force, bool terminal, std::ostream& progress) {
+                 bool force, bool terminal, std::ostream& progress, const similarity_settings* similarity) {
     check_children_can_reach(request); // once for the class, before anyone's folder is made
+    if (similarity)
+        if (const std::string problem = similarity_tool_problem(); !problem.empty())
+            throw grader_error(problem);
     for (const std::string& name : listing.ignored) progress << tr("Not graded: {0}", {name}) << "\n";
     std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
     if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too
         for (std::size_t i = 0, n = ids.size(); i < n; ++i) ids.push_back(ids[i] + ".hidden");
+    std::vector<fs::path> folders;
     std::vector<grade_report> reports =
-        grade_all(request, listing.entries, html, out, jobs, force, terminal, progress);
+        grade_all(request, listing.entries, html, out, jobs, force, terminal, progress, folders);
+    std::optional<class_similarity> similar;
+    if (similarity) {
+        similar = compare_submissions(files_to_compare(listing.entries, folders), *similarity,
+                                      request.cache_dir, sandbox(request.config.sandbox));
+        progress << tr("Similarity: {0} of {1} submissions compared; pairs at {3} % or more: {2} ({4})",
+                       {std::to_string(similar->submissions), std::to_string(listing.entries.size()),
+                        std::to_string(similar->pairs.size()), std::to_string(similarity->threshold),
+                        html ? "class.json, index.html" : "class.json"})
+                 << "\n";
+    }
     std::vector<class_row> rows;
     bool everyone_passed = true;
     for (std::size_t k = 0; k < reports.size(); ++k) {
@@ -200,10 +239,11 @@ bool grade_class(const grade_request& request, const class_listing& listing,
         everyone_passed &= reports[k].all_passed();
         rows.push_back({e.key, e.name, e.id, e.platform, e.late, std::move(reports[k])});
     }
-    write_file(out / "class.json", class_json(rows));
+    const class_similarity* found = similar ? &*similar : nullptr;
+    write_file(out / "class.json", class_json(rows, found));
     write_file(out / "class.csv", class_csv(rows, ids));
     write_file(out / "class.md", class_markdown(rows, ids));
-    if (html) write_class_html(rows, ids, out);
+    if (html) write_class_html(rows, ids, out, found);
     std::string platforms;
     if (const std::string moodle = moodle_worksheet(rows, gradebook); !moodle.empty()) {
         write_file(out / "moodle-grades.csv", moodle);

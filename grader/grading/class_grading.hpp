@@ -4,6 +4,7 @@
 #include "grading/grade.hpp"
 #include "intake/class_layout.hpp"
 #include "report/class_tables.hpp"
+#include "similarity/similarity.hpp"
 
 #include <filesystem>
 #include <ostream>
@@ -19,9 +20,12 @@ namespace grader {
 // be unpacked is graded zero, with the reason. A
 // submission whose reports in out_dir were made with the same settings (grade_request::settings)
 // and files is not graded again, unless `force`: a batch stopped halfway goes on where it was.
+// With `similarity`, every pair of submissions is then compared (similarity/compare_submissions.hpp)
+// and the pairs that look copied go into class.json and index.html.
 // Returns whether everyone passed everything.
 bool grade_class(const grade_request& request, const class_listing& listing,
                  const gradebook_settings& gradebook, bool html, const std::filesystem::path& out_dir,
-                 unsigned jobs, bool force, bool terminal, std::ostream& progress);
+                 unsigned jobs, bool force, bool terminal, std::ostream& progress,
+                 const similarity_settings* similarity = nullptr);
 
 } // namespace grader

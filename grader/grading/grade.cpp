@@ -1,11 +1,11 @@
 #include "grading/grade.hpp"
 
-#include "checks/checks.hpp"
 #include "base/fingerprint.hpp"
-#include "grading/hidden_checks.hpp"
 #include "base/scratch_name.hpp"
+#include "checks/checks.hpp"
 #include "checks/mistake_models.hpp"
 #include "golden/golden_source.hpp"
+#include "grading/hidden_checks.hpp"
 #include "messages/translate.hpp"
 #include "model/load_model.hpp"
 
@@ -65,20 +65,33 @@ std::string reference_salt(const grade_request& request, const std::filesystem::
     return f.hex();
 }
 
-// The scratch folders ("work-PID-N", "building-PID-N") of graders that were killed before they could
-// remove them: a process of that number no longer runs.
-void remove_abandoned_scratch(const std::filesystem::path& cache_dir) {
+// The process id in a scratch folder's name ("work-PID-N", "building-PID-N", "pch-PID-N":
+// base/scratch_name.hpp), or 0 for another name (a cached build's, "pch-<fingerprint>").
+long scratch_owner(const std::string& name) {
+    const auto first = name.find('-'), second = name.find('-', first + 1);
+    if (first == std::string::npos || second == std::string::npos) return 0;
+    const std::string kind = name.substr(0, first), pid = name.substr(first + 1, second - first - 1),
+                      n = name.substr(second + 1);
+    auto digits = [](const std::string& t) {
+        return !t.empty() && t.size() < 12 && t.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if ((kind != "work" && kind != "building" && kind != "pch") || !digits(pid) || !digits(n)) return 0;
+    return std::stol(pid);
+}
+
+// The scratch folders in `cache_dir` of the processes `whose` says.
+template <typename Whose> void remove_scratch(const std::filesystem::path& cache_dir, Whose whose) {
     std::error_code error;
-    for (const auto& entry : std::filesystem::directory_iterator(cache_dir, error)) {
-        const std::string name = entry.path().filename().string();
-        const auto dash = name.find('-');
-        if (dash == std::string::npos ||
-            (name.compare(0, dash, "work") != 0 && name.compare(0, dash, "building") != 0))
-            continue;
-        const long pid = std::strtol(name.c_str() + dash + 1, nullptr, 10);
-        if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+    for (const auto& entry : std::filesystem::directory_iterator(cache_dir, error))
+        if (const long pid = scratch_owner(entry.path().filename().string()); pid > 0 && whose(pid))
             std::filesystem::remove_all(entry.path(), error);
-    }
+}
+
+// Those of graders that were killed before they could remove them: a process of that number no
+// longer runs.
+void remove_abandoned_scratch(const std::filesystem::path& cache_dir) {
+    remove_scratch(cache_dir,
+                   [](long pid) { return kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; });
 }
 
 // Runs the checks side by side, at most as many at once as there are cores (each mostly waits for
@@ -225,6 +238,10 @@ void check_children_can_reach(const grade_request& request, const sandbox& box) 
 }
 
 } // namespace
+
+void remove_own_scratch(const std::filesystem::path& cache_dir) {
+    remove_scratch(cache_dir, [](long pid) { return pid == ::getpid(); });
+}
 
 void check_children_can_reach(const grade_request& request) {
     check_children_can_reach(request, sandbox(request.config.sandbox));

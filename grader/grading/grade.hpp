@@ -41,6 +41,10 @@ grade_report grade(const grade_request& request);
 // in the way and what to change, instead of a "does not compile" for every submission.
 void check_children_can_reach(const grade_request& request);
 
+// Removes the scratch folders this process made in `cache_dir` (the builds and work folders of
+// gradings that a signal cut short).
+void remove_own_scratch(const std::filesystem::path& cache_dir);
+
 // Loads the model in `folder` with every check of the loader, so that a bad model stops the grader
 // before any grading; throws grader_error with the loader's message (it names the file and what is
 // wrong). `shown` is how the reports name the folder.

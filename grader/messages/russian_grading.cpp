@@ -51,7 +51,8 @@ constexpr translation entries[] = {
     {"timed out after {0} s (an endless loop?)", "превышен лимит времени {0} с (бесконечный цикл?)"},
     {"timed out after {0} s of CPU time (an endless loop?)",
      "превышен лимит процессорного времени {0} с (бесконечный цикл?)"},
-    {"not finished after {0} s, twice: the machine was too busy (it waited {1} s for a processor and ran {2} s)",
+    {"not finished after {0} s, twice: the machine was too busy (it waited {1} s for a processor and ran {2} "
+     "s)",
      "не закончила за {0} с, дважды: машина была слишком занята (ждала процессора {1} с, работала {2} с)"},
     {"waited {0} s without finishing, twice, having run only {1} s: a sleep, or a call that blocks?",
      "ждала {0} с и не закончила, дважды, проработав лишь {1} с: sleep или блокирующий вызов?"},
@@ -196,6 +197,33 @@ constexpr translation entries[] = {
     {"canvas-grades.csv (Canvas's gradebook import)", "canvas-grades.csv (импорт в журнал оценок Canvas)"},
     {"Class summary: {0}, class.json, class.md{1}{2}; one folder of reports per student",
      "Сводка по группе: {0}, class.json, class.md{1}{2}; по папке отчётов на каждого студента"},
+    {"Similarity: {0} of {1} submissions compared; pairs at {3} % or more: {2} ({4})",
+     "Сходство: сравнено работ — {0} из {1}; пар с долей {3} % и больше: {2} ({4})"},
+
+    // grading/watch.cpp: grade --watch
+    {"--watch: cannot watch files here (inotify): {0}",
+     "--watch: здесь нельзя следить за файлами (inotify): {0}"},
+    {"--watch: cannot watch {0}: {1}", "--watch: нельзя следить за {0}: {1}"},
+    {"--watch: cannot make a pipe: {0}", "--watch: не удалось создать канал: {0}"},
+    {"Not graded ({0}): {1}", "Не проверено ({0}): {1}"},
+    {"Grading again…", "Проверка заново…"},
+    {"The grader could not grade ({0}): {1}", "Грейдер не смог проверить ({0}): {1}"},
+    {"Since the last grading ({0}):", "С прошлой проверки ({0}):"},
+    {"Watching {0}: each save grades again (Ctrl-C to stop)",
+     "Слежу за {0}: каждое сохранение проверяется заново (Ctrl-C — остановить)"},
+    {"Graded again ({0}):", "Проверено заново ({0}):"},
+    {"Stopped watching.", "Слежение остановлено."},
+
+    // similarity/: the similarity tester on a class
+    {"--similarity needs the similarity tester's {0} on PATH (Debian's and Ubuntu's package "
+     "similarity-tester: "
+     "apt install similarity-tester)",
+     "для --similarity нужен {0} из программы сравнения similarity-tester в PATH (пакет Debian и Ubuntu "
+     "similarity-tester: apt install similarity-tester)"},
+    {"the similarity tester {0} failed (exit code {1}{2}): {3}",
+     "программа сравнения {0} завершилась с ошибкой (код выхода {1}{2}): {3}"},
+    {"--similarity-base: no {0} (the skeleton's file, whose code every student was given)",
+     "--similarity-base: нет файла {0} (файла заготовки, код которого получил каждый студент)"},
 
     // golden/: the reference's recorded answers (public mode)
     {"{0}: golden data not found (or not readable)", "{0}: эталонные данные не найдены (или не читаются)"},
@@ -255,6 +283,14 @@ constexpr translation entries[] = {
     {"--max-grade needs a number above 0, not '{0}'", "для --max-grade нужно число больше 0, а не '{0}'"},
     {"--lang is ru or en, not '{0}'", "--lang принимает ru или en, а не '{0}'"},
     {"unknown option '{0}'", "неизвестная опция '{0}'"},
+    {"--similarity-threshold needs a whole percentage from 1 to 100, not '{0}'",
+     "--similarity-threshold — целое число процентов от 1 до 100, а не '{0}'"},
+    {"--watch grades one submission as it is edited: not with --class, --write-golden or a platform's "
+     "results",
+     "--watch проверяет одну работу по ходу правки: не вместе с --class, --write-golden или результатами "
+     "платформы"},
+    {"--similarity compares the submissions of a class: give --class DIR",
+     "--similarity сравнивает работы группы: укажите --class DIR"},
     {"more than one folder given: '{0}' and '{1}'", "указано больше одной папки: '{0}' и '{1}'"},
     {"give a FOLDER or --class DIR, not both", "укажите FOLDER или --class DIR, но не то и другое сразу"},
     {"--gradescope, --prairielearn and --classroom grade one submission, not --class",

@@ -129,6 +129,32 @@ constexpr translation entries[] = {
      "больше 1 МиБ результатов"},
     {"Grading", "Оценивание"},
 
+    // report_changes.cpp: what changed since the last grading (grade --watch)
+    {"passes", "проходит"},
+    {"{0}: passes now ({1})", "{0}: теперь проходит ({1})"},
+    {"{0}: no longer passes ({1}): {2}", "{0}: больше не проходит ({1}): {2}"},
+    {"{0}: {1} ({2}; before: {3})", "{0}: {1} ({2}; было: {3})"},
+    {"{0}: {1} points, before {2}", "{0}: баллы {1}, было {2}"},
+    {"No change: {0}", "Без изменений: {0}"},
+    {"Total: {0} → {1}", "Итого: {0} → {1}"},
+
+    // html_report.cpp: the class page's similarity section
+    {"Similar submissions", "Похожие работы"},
+    {"Every pair of the {0} submissions compared with {1}: stages.cpp and skinning.vert apart, the "
+     "skeleton's "
+     "code left out of both. A pair is listed when one of them has at least {2} % of its own code in the "
+     "other "
+     "(passages of {3} tokens and more, at least {4} in all).",
+     "Каждая пара из {0} работ сравнена программой {1}: stages.cpp и skinning.vert отдельно, код заготовки "
+     "исключён из обеих. Пара показана, если у одной из работ не меньше {2} % собственного кода есть в "
+     "другой (фрагменты от {3} лексем, всего не меньше {4})."},
+    {"No pair shares that much.", "Таких пар нет."},
+    {"{0} % of the first's own code is in the second's, {1} % of the second's in the first's",
+     "{0} % собственного кода первой есть во второй, {1} % кода второй — в первой"},
+    {"line {0}", "строка {0}"},
+    {"lines {0}–{1}", "строки {0}–{1}"},
+    {"{0} token|{0} tokens", "{0} лексема|{0} лексемы|{0} лексем"},
+
     // classroom_results.cpp: a check with part of its points, as two of the reporter's runners
     {"{0}: {1} of {2} points earned", "{0}: получено баллов — {1} из {2}"},
     {"{0}: {1} of {2} points lost", "{0}: потеряно баллов — {1} из {2}"},

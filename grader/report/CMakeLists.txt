@@ -16,6 +16,7 @@ add_library(grader_report STATIC
   json_report.cpp
   junit_report.cpp
   markdown_report.cpp
+  report_changes.cpp
   prairielearn_results.cpp
   report_files.cpp
 )

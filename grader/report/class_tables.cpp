@@ -72,7 +72,7 @@ std::string class_csv(const std::vector<class_row>& rows, const std::vector<std:
     return csv;
 }
 
-std::string class_json(const std::vector<class_row>& rows) {
+std::string class_json(const std::vector<class_row>& rows, const class_similarity* similarity) {
     nlohmann::ordered_json students = nlohmann::ordered_json::array();
     for (const class_row& r : rows) {
         // The numbers as each student's report.json writes them.
@@ -91,8 +91,35 @@ std::string class_json(const std::vector<class_row>& rows) {
         for (const auto& c : own["checks"]) row["checks"][c["id"].get<std::string>()] = c["points"];
         students.push_back(row);
     }
+    nlohmann::ordered_json whole{{"schema", "skinning-grader-class/1"}, {"students", students}};
+    if (similarity) {
+        const similarity_settings& s = similarity->settings;
+        nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+        for (const similar_pair& pair : similarity->pairs) {
+            nlohmann::ordered_json passages = nlohmann::ordered_json::array();
+            for (const shared_passage& p : pair.passages)
+                passages.push_back({{"a_lines", {p.a_first, p.a_last}},
+                                    {"b_lines", {p.b_first, p.b_last}},
+                                    {"tokens", p.tokens}});
+            pairs.push_back({{"a", pair.a},
+                             {"b", pair.b},
+                             {"file", pair.file},
+                             {"share", pair.share()},
+                             {"a_share", pair.a_share},
+                             {"b_share", pair.b_share},
+                             {"passages", passages}});
+        }
+        whole["similarity"] = {
+            {"tool", similarity->tool},
+            {"threshold", s.threshold},
+            {"min_tokens", s.min_tokens},
+            {"run_tokens", s.run_tokens},
+            {"base", {{"stages.cpp", s.base_stages_cpp}, {"skinning.vert", s.base_vertex_shader}}},
+            {"submissions", similarity->submissions},
+            {"pairs", pairs}};
+    }
     // A folder name need not be UTF-8: replaced, not a throw.
-    return json_text({{"schema", "skinning-grader-class/1"}, {"students", students}}, 2);
+    return json_text(whole, 2);
 }
 
 std::string class_markdown(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {

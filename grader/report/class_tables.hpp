@@ -4,6 +4,7 @@
 // platform imports: Moodle's grading worksheet and Canvas's gradebook CSV.
 
 #include "core/report.hpp"
+#include "similarity/similarity.hpp"
 
 #include <string>
 #include <vector>
@@ -34,7 +35,9 @@ std::string first_diagnosis(const grade_report& report);
 
 // `ids`: the check ids that get a column, in order.
 std::string class_csv(const std::vector<class_row>& rows, const std::vector<std::string>& ids);
-std::string class_json(const std::vector<class_row>& rows);
+// With `similarity`, its pairs too ("similarity": the settings and the pairs, each with its
+// passages' lines).
+std::string class_json(const std::vector<class_row>& rows, const class_similarity* similarity = nullptr);
 std::string class_markdown(const std::vector<class_row>& rows, const std::vector<std::string>& ids);
 
 // The students from Moodle's download, as its offline grading worksheet: Identifier ("Participant

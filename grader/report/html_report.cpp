@@ -99,6 +99,9 @@ body.class-page { max-width: 120em; padding: 0 0.75em; } #class { width: 100%; }
 .pt.not_implemented { background: #fbefd0; color: #8a5a00; } .pt.error { background: #f1e0f6; color: #7b1fa2; }
 .pt.max, .pt.none { background: #ececec; color: #444; font-weight: normal; } .pt.hidden { border: 1px dashed currentColor; }
 .legend .pt { min-width: 0; padding: 0 0.4em; }
+#similarity details { margin: 0.6em 0; } #similarity summary { cursor: pointer; font-weight: 600; }
+#similarity table.passage { width: 100%; table-layout: fixed; } #similarity table.passage pre { margin: 0; font-size: 0.85em; }
+#similarity .share { font-variant-numeric: tabular-nums; }
 )css";
 
 // The page's words are in the report language; its lang attribute says which ("en", "ru").
@@ -463,7 +466,53 @@ std::string failure_shares_svg(const std::vector<class_row>& rows, const std::ve
     return s + "</svg>\n";
 }
 
-std::string class_index_page(const std::vector<class_row>& rows, const std::vector<std::string>& ids) {
+// The similarity check's pairs (grade --class … --similarity): each pair with its shares, and the
+// passages the two share side by side, the longest first, each under the lines it spans.
+std::string similarity_section(const class_similarity& found, const std::vector<class_row>& rows) {
+    std::map<std::string, std::string> shown; // a row's key: the student's name where it is known
+    for (const class_row& r : rows) shown[r.key] = r.name.empty() ? r.key : r.name;
+    auto student = [&](const std::string& key) {
+        return "<a href=\"" + url_part(key) + "/report.html\">" + html(shown.count(key) ? shown[key] : key) +
+               "</a>";
+    };
+    const similarity_settings& s = found.settings;
+    std::string p =
+        "<section id=\"similarity\">\n<h2>" + tr("Similar submissions") + "</h2>\n<p class=\"meta\">" +
+        html(tr("Every pair of the {0} submissions compared with {1}: stages.cpp and skinning.vert "
+                "apart, the skeleton's code left out of both. A pair is listed when one of them has at "
+                "least {2} % of its own code in the other (passages of {3} tokens and more, at least "
+                "{4} in all).",
+                {std::to_string(found.submissions), found.tool, std::to_string(s.threshold),
+                 std::to_string(s.run_tokens), std::to_string(s.min_tokens)})) +
+        "</p>\n";
+    if (found.pairs.empty())
+        return p + "<p class=\"none\">" + html(tr("No pair shares that much.")) + "</p>\n</section>\n";
+    for (const similar_pair& pair : found.pairs) {
+        p += "<details open>\n<summary><span class=\"share\">" + std::to_string(pair.share()) + " %</span> " +
+             student(pair.a) + " — " + student(pair.b) + ", " + html(pair.file) + ": " +
+             html(tr("{0} % of the first's own code is in the second's, {1} % of the second's in the first's",
+                     {std::to_string(pair.a_share), std::to_string(pair.b_share)})) +
+             "</summary>\n";
+        for (const shared_passage& passage : pair.passages) {
+            auto lines = [](int first, int last) {
+                return first == last ? tr("line {0}", {std::to_string(first)})
+                                     : tr("lines {0}–{1}", {std::to_string(first), std::to_string(last)});
+            };
+            p += "<table class=\"passage\"><tr><th>" + html(shown.count(pair.a) ? shown[pair.a] : pair.a) +
+                 ", " + html(lines(passage.a_first, passage.a_last)) + "</th><th>" +
+                 html(shown.count(pair.b) ? shown[pair.b] : pair.b) + ", " +
+                 html(lines(passage.b_first, passage.b_last)) + " (" +
+                 html(plural(passage.tokens, "{0} token|{0} tokens")) + ")</th></tr>\n<tr><td><pre>" +
+                 html(passage.a_text) + "</pre></td><td><pre>" + html(passage.b_text) +
+                 "</pre></td></tr></table>\n";
+        }
+        p += "</details>\n";
+    }
+    return p + "</section>\n";
+}
+
+std::string class_index_page(const std::vector<class_row>& rows, const std::vector<std::string>& ids,
+                             const class_similarity* similarity) {
     std::string p = page_start(tr("Class results"), "class-page");
     int passed = 0;
     for (const class_row& r : rows) passed += class_status(r.report) == "passed" ? 1 : 0;
@@ -579,6 +628,7 @@ std::string class_index_page(const std::vector<class_row>& rows, const std::vect
          "  });\n"
          "  headings[0].click(); // by name at first: the folders came in the order of their bytes\n"
          "})();\n</script>\n";
+    if (similarity) p += similarity_section(*similarity, rows);
     return p + "</body>\n</html>\n";
 }
 
@@ -590,10 +640,10 @@ void write_student_html(const grade_report& report, const std::filesystem::path&
 }
 
 void write_class_html(const std::vector<class_row>& rows, const std::vector<std::string>& ids,
-                      const std::filesystem::path& out_dir) {
+                      const std::filesystem::path& out_dir, const class_similarity* similarity) {
     write_file(out_dir / "histogram.svg", totals_histogram_svg(rows));
     write_file(out_dir / "failures.svg", failure_shares_svg(rows, ids));
-    write_file(out_dir / "index.html", class_index_page(rows, ids));
+    write_file(out_dir / "index.html", class_index_page(rows, ids, similarity));
 }
 
 } // namespace grader

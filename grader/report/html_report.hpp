@@ -10,6 +10,7 @@
 
 #include "core/report.hpp"
 #include "report/class_tables.hpp"
+#include "similarity/similarity.hpp"
 
 #include <filesystem>
 #include <string>
@@ -27,8 +28,10 @@ std::string easing_plot_svg(const sampled_curve& curve);
 
 // The class's index.html; `ids` the checks shown, "<id>.hidden" in the column of "<id>" (however
 // many: it fits a window 1280 pixels wide with 20). Each row links to <key>/report.html. Its
-// pictures are histogram.svg and failures.svg beside it.
-std::string class_index_page(const std::vector<class_row>& rows, const std::vector<std::string>& ids);
+// pictures are histogram.svg and failures.svg beside it. With `similarity`, a section of the pairs
+// of submissions that look copied, below the table.
+std::string class_index_page(const std::vector<class_row>& rows, const std::vector<std::string>& ids,
+                             const class_similarity* similarity = nullptr);
 
 // How many students got each tenth of the points.
 std::string totals_histogram_svg(const std::vector<class_row>& rows);
@@ -42,6 +45,6 @@ void write_student_html(const grade_report& report, const std::filesystem::path&
 
 // class_index_page into out_dir/index.html, with histogram.svg and failures.svg.
 void write_class_html(const std::vector<class_row>& rows, const std::vector<std::string>& ids,
-                      const std::filesystem::path& out_dir);
+                      const std::filesystem::path& out_dir, const class_similarity* similarity = nullptr);
 
 } // namespace grader

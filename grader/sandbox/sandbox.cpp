@@ -17,9 +17,6 @@
 
 namespace grader {
 namespace fs = std::filesystem;
-namespace {
-
-constexpr unsigned user_ids = 100; // more than ever run at once on one machine
 
 fs::path find_on_path(const char* program) {
     const char* path = std::getenv("PATH");
@@ -29,6 +26,10 @@ fs::path find_on_path(const char* program) {
             return fs::path(dir) / program;
     return {};
 }
+
+namespace {
+
+constexpr unsigned user_ids = 100; // more than ever run at once on one machine
 
 // The system folders every program needs, read-only; /bin, /lib and the like are symbolic links
 // into /usr on Debian, and are made so inside too.

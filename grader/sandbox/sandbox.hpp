@@ -19,6 +19,9 @@
 
 namespace grader {
 
+// The first `program` on PATH that we may run (/usr/bin:/bin without PATH); empty when none is.
+std::filesystem::path find_on_path(const char* program);
+
 struct sandbox_settings {
     bool bubblewrap = true;         // use bubblewrap where it can start
     unsigned first_user_id = 61000; // children run as this uid and the next 99 (grader as root)

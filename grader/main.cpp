@@ -2,6 +2,7 @@
 // See grader/README.md for the flags, the config, the reports and the exit codes.
 
 #include "base/fingerprint.hpp"
+#include "base/local_time.hpp"
 #include "base/memory_reuse.hpp"
 #include "golden/golden_source.hpp"
 #include "grading/class_grading.hpp"
@@ -263,12 +264,7 @@ std::string one_line(std::string text) {
 // The moment of grading as Moodle's own worksheet writes it (and PHP's strtotime reads it back):
 // "Thursday, 17 December 2026, 11:53 PM", local time.
 std::string now_text() {
-    const std::time_t now = std::time(nullptr);
-    std::tm local{};
-    localtime_r(&now, &local);
-    char text[64];
-    std::strftime(text, sizeof text, "%A, %d %B %Y, %I:%M %p", &local);
-    return text;
+    return grader::local_time("%A, %d %B %Y, %I:%M %p");
 }
 
 // The reports' folder, made if missing: a file in its place stops the grader before any grading.

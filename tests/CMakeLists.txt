@@ -65,8 +65,10 @@ if(NOT SKINNING_SANITIZE)
   add_test(NAME student_kit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kit/test_kit.sh
     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   # Not alone: its build and gradings leave a core free much of the time, which the other tests fill
-  # (its limits are CPU time, which the load does not change). The longest test: started first.
-  set_tests_properties(student_kit PROPERTIES TIMEOUT 3600 COST 10000 LABELS "handout;kit"
+  # (its limits are CPU time, which the load does not change). The longest test, and the first of
+  # the chain student_kit, student_kit_corpus that bounds the whole run: started first, and counted
+  # as the two processors its build runs on, so that fewer tests crowd it.
+  set_tests_properties(student_kit PROPERTIES TIMEOUT 3600 COST 10000 PROCESSORS 2 LABELS "handout;kit"
     ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;LC_ALL=C.UTF-8" FIXTURES_SETUP student_kit)
   # The kit's grader on the project's corpus (every mutant, correct variant, written-apart submission
   # and the skeleton), as classes, against the reports this build's grader gave the same cases in

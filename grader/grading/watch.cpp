@@ -2,6 +2,7 @@
 
 #include "base/fingerprint.hpp"
 #include "base/grader_error.hpp"
+#include "base/local_time.hpp"
 #include "messages/translate.hpp"
 #include "report/console.hpp"
 #include "report/display_text.hpp"
@@ -13,7 +14,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstring>
-#include <ctime>
 #include <optional>
 #include <set>
 
@@ -51,12 +51,7 @@ void on_signals(void (*handler)(int)) {
 }
 
 std::string clock_time() {
-    const std::time_t now = std::time(nullptr);
-    std::tm local{};
-    localtime_r(&now, &local);
-    char text[16];
-    std::strftime(text, sizeof text, "%H:%M:%S", &local);
-    return text;
+    return local_time("%H:%M:%S");
 }
 
 std::string fingerprint_of(const submission& work) {

@@ -130,7 +130,7 @@ skinning_test(test_grader_timing LIBS grader_core)
 skinning_test(test_watch DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>"
   GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 # The similarity check of a class with the real tester (similarity-tester), in the test's own process.
-skinning_test(test_similarity LIBS grader_core)
+skinning_test(test_similarity LIBS grader_core grader_report nlohmann_json::nlohmann_json)
 skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json PkgConfig::ARCHIVE
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_intake LIBS grader_core PkgConfig::ARCHIVE)

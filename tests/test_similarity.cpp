@@ -2,12 +2,15 @@
 // comparison, with the real sim_c++ and sim_c, on a disguised copy, on independent solutions of the
 // same stages and on untouched skeletons, with and without the skeleton's code taken out.
 
+#include "report/class_tables.hpp"
+#include "report/html_report.hpp"
 #include "sandbox/sandbox.hpp"
 #include "similarity/compare_submissions.hpp"
 #include "similarity/sim_output.hpp"
 #include "support/files.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -143,6 +146,42 @@ TEST_F(Similarity, TheThresholdDecides) {
     EXPECT_GT(found.pairs.size(), 2u);
     for (std::size_t i = 1; i < found.pairs.size(); ++i)
         EXPECT_GE(found.pairs[i - 1].share(), found.pairs[i].share()) << "not largest first";
+}
+
+// The reports of a pair: class.json's numbers and lines, the page's passages escaped as text.
+TEST(SimilarityReports, TheClassPageAndClassJsonHoldThePairs) {
+    class_similarity found;
+    found.tool = "similarity-tester (sim_c++, sim_c)";
+    found.submissions = 2;
+    grader::similar_pair pair;
+    pair.a = "alice";
+    pair.b = "<b>ob";
+    pair.file = "stages.cpp";
+    pair.a_share = 97;
+    pair.b_share = 90;
+    pair.passages.push_back(
+        {3, 9, 5, 11, 120, "for (int i = 0; i < n; ++i) {}\n", "for (int k = 0; k < m; ++k) {}\n"});
+    found.pairs.push_back(pair);
+    std::vector<grader::class_row> rows(2);
+    rows[0].key = "alice";
+    rows[0].name = "Алиса";
+    rows[1].key = "<b>ob";
+    const auto json = nlohmann::json::parse(grader::class_json(rows, &found));
+    const auto& p = json["similarity"]["pairs"][0];
+    EXPECT_EQ(p["share"], 97);
+    EXPECT_EQ(p["b"], "<b>ob");
+    EXPECT_EQ(p["passages"][0]["a_lines"], (nlohmann::json{3, 9}));
+    EXPECT_EQ(p["passages"][0]["b_lines"], (nlohmann::json{5, 11}));
+    EXPECT_EQ(json["similarity"]["threshold"], 80);
+    EXPECT_FALSE(nlohmann::json::parse(grader::class_json(rows)).contains("similarity"));
+    const std::string page = grader::class_index_page(rows, {"stage1"}, &found);
+    EXPECT_NE(page.find("<section id=\"similarity\">"), std::string::npos);
+    EXPECT_NE(page.find("Алиса"), std::string::npos) << "a student is shown by name";
+    EXPECT_NE(page.find("i &lt; n"), std::string::npos) << "code is text, not markup";
+    EXPECT_EQ(page.find("<b>ob"), std::string::npos) << "a folder's name is text, not markup";
+    EXPECT_NE(page.find("lines 3–9"), std::string::npos);
+    EXPECT_NE(page.find("120 tokens"), std::string::npos);
+    EXPECT_EQ(grader::class_index_page(rows, {"stage1"}).find("id=\"similarity\""), std::string::npos);
 }
 
 } // namespace

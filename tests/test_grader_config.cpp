@@ -4,6 +4,8 @@
 #include "core/config.hpp"
 #include "submission/submission.hpp"
 
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,8 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// In a folder of this test's own, removed when it ends.
 fs::path write_config(const std::string& name, const std::string& text) {
-    const fs::path file = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".json");
+    static const test_support::temp_folder dir("skinning-config");
+    const fs::path file = dir.path / (name + "-" + std::to_string(::getpid()) + ".json");
     std::ofstream(file) << text;
     return file;
 }

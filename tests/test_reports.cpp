@@ -12,6 +12,7 @@
 #include "report/json_report.hpp"
 #include "report/junit_report.hpp"
 #include "report/markdown_report.hpp"
+#include "support/files.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -304,8 +305,10 @@ bool have_xmllint() {
     return run("command -v xmllint").status == 0;
 }
 
+// In a folder of this test's own, removed when it ends.
 std::string write_temp(const std::string& name, const std::string& text) {
-    const std::string path = ::testing::TempDir() + name;
+    static const test_support::temp_folder dir("skinning-reports");
+    const std::string path = (dir.path / name).string();
     std::ofstream(path, std::ios::binary) << text;
     return path;
 }

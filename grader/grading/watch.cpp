@@ -133,9 +133,10 @@ int watch_and_grade(grade_request request, const std::function<submission()>& fi
                 out << tr("Not graded ({0}): {1}", {clock_time(), e.what()}) << std::endl;
                 continue; // an editor between moving a file away and writing it anew
             }
-            if (fingerprint_of(request.work) == last_files) continue; // saved as it was
         }
-        last_files = fingerprint_of(request.work);
+        const std::string files_now = fingerprint_of(request.work);
+        if (!first && files_now == last_files) continue; // saved as it was
+        last_files = files_now;
         if (settings.terminal && !first) out << "\x1b[H\x1b[2J" << tr("Grading again…") << std::flush;
         grade_report report;
         try {

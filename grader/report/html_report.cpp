@@ -469,11 +469,11 @@ std::string failure_shares_svg(const std::vector<class_row>& rows, const std::ve
 // The similarity check's pairs (grade --class … --similarity): each pair with its shares, and the
 // passages the two share side by side, the longest first, each under the lines it spans.
 std::string similarity_section(const class_similarity& found, const std::vector<class_row>& rows) {
-    std::map<std::string, std::string> shown; // a row's key: the student's name where it is known
-    for (const class_row& r : rows) shown[r.key] = r.name.empty() ? r.key : r.name;
+    std::map<std::string, std::string> names; // a row's key: the student's name where it is known
+    for (const class_row& r : rows) names[r.key] = r.name.empty() ? r.key : r.name;
+    auto shown = [&](const std::string& key) { return names.count(key) ? names[key] : key; };
     auto student = [&](const std::string& key) {
-        return "<a href=\"" + url_part(key) + "/report.html\">" + html(shown.count(key) ? shown[key] : key) +
-               "</a>";
+        return "<a href=\"" + url_part(key) + "/report.html\">" + html(shown(key)) + "</a>";
     };
     const similarity_settings& s = found.settings;
     std::string p =
@@ -498,9 +498,8 @@ std::string similarity_section(const class_similarity& found, const std::vector<
                 return first == last ? tr("line {0}", {std::to_string(first)})
                                      : tr("lines {0}–{1}", {std::to_string(first), std::to_string(last)});
             };
-            p += "<table class=\"passage\"><tr><th>" + html(shown.count(pair.a) ? shown[pair.a] : pair.a) +
-                 ", " + html(lines(passage.a_first, passage.a_last)) + "</th><th>" +
-                 html(shown.count(pair.b) ? shown[pair.b] : pair.b) + ", " +
+            p += "<table class=\"passage\"><tr><th>" + html(shown(pair.a)) + ", " +
+                 html(lines(passage.a_first, passage.a_last)) + "</th><th>" + html(shown(pair.b)) + ", " +
                  html(lines(passage.b_first, passage.b_last)) + " (" +
                  html(plural(passage.tokens, "{0} token|{0} tokens")) + ")</th></tr>\n<tr><td><pre>" +
                  html(passage.a_text) + "</pre></td><td><pre>" + html(passage.b_text) +

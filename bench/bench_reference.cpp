@@ -35,7 +35,8 @@ BENCHMARK(BM_ReferencePoseEvaluation);
 void BM_HeadlessFrame(benchmark::State& state) {
     static fw::headless_context context; // one per process, as in the programs
     const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
-    fw::scene_renderer renderer(human(), source_dir / "reference/skinning.vert", source_dir / "shaders");
+    fw::scene_renderer renderer(human(), {source_dir / "reference/skinning.vert", {}}, false,
+                                source_dir / "shaders");
     fw::render_target target(width, height);
     const fw::orbit_camera camera;
     float time = 0.f;

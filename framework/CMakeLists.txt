@@ -49,10 +49,13 @@ else()
 endif()
 
 # One program per implementation of the stages: `stages` is an OBJECT library with stages.cpp,
-# `vertex_shader` the default skinning shader, relative to the source root.
+# `vertex_shader` the default skinning shader, relative to the source root (stage 6's is the same
+# name with _dq).
 function(skinning_program name stages vertex_shader)
+  string(REPLACE ".vert" "_dq.vert" dq_vertex_shader "${vertex_shader}")
   add_executable(${name} ${PROJECT_SOURCE_DIR}/framework/app/main.cpp)
   target_link_libraries(${name} PRIVATE ${stages} skinning_gl)
   target_compile_definitions(${name} PRIVATE SKINNING_PROGRAM="${name}"
-    SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" SKINNING_VERTEX_SHADER="${vertex_shader}")
+    SKINNING_SOURCE_DIR="${SKINNING_SOURCE_DIR}" SKINNING_VERTEX_SHADER="${vertex_shader}"
+    SKINNING_DQ_VERTEX_SHADER="${dq_vertex_shader}")
 endfunction()

@@ -18,7 +18,8 @@ std::string frame_file_name(float time) {
 
 std::vector<std::filesystem::path> run_headless(const model& m, const app_options& options) {
     headless_context context;
-    scene_renderer renderer(m, options.vertex_shader, options.shader_dir);
+    scene_renderer renderer(m, {options.vertex_shader, options.dq_vertex_shader}, options.dual_quaternions,
+                            options.shader_dir);
     render_target target(options.width, options.height);
     const orbit_camera camera;
     const draw_options draw{options.skeleton, options.wireframe};

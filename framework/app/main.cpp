@@ -1,5 +1,6 @@
 // The program shared by skinning_student and skinning_reference: they differ only in the stage
-// functions they link and in their default vertex shader (SKINNING_PROGRAM, SKINNING_VERTEX_SHADER).
+// functions they link and in their default vertex shaders (SKINNING_PROGRAM, SKINNING_VERTEX_SHADER,
+// SKINNING_DQ_VERTEX_SHADER).
 
 #include "app/headless_run.hpp"
 #include "app/options.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     const std::filesystem::path source = SKINNING_SOURCE_DIR;
     if (options.assets.empty()) options.assets = source / "assets" / "human";
     if (options.vertex_shader.empty()) options.vertex_shader = source / SKINNING_VERTEX_SHADER;
+    if (options.dq_vertex_shader.empty()) options.dq_vertex_shader = source / SKINNING_DQ_VERTEX_SHADER;
     options.shader_dir = source / "shaders";
 
     try {

@@ -100,7 +100,16 @@ app_options parse_options(const std::vector<std::string>& args) {
             options.assets = value();
         else if (flag == "--shader")
             options.vertex_shader = value();
-        else
+        else if (flag == "--dq-shader")
+            options.dq_vertex_shader = value();
+        else if (flag == "--skinning") {
+            const std::string& way = value();
+            if (way != "lbs" && way != "dq")
+                throw usage_error(
+                    "--skinning: '" + way +
+                    "' is neither lbs (linear blend, stage 3) nor dq (dual quaternions, stage 6)");
+            options.dual_quaternions = way == "dq";
+        } else
             throw usage_error("unknown argument '" + flag + "'");
     }
     if (options.headless() && (options.frames || !options.screenshot.empty() || options.pose))
@@ -129,7 +138,7 @@ was configured with SKINNING_WINDOW_ONLY (no OSMesa, no OpenImageIO).
 With no options: open a window and play the animation.
 Window keys: mouse drag or arrow keys orbit, scroll or +/- zoom, space pause, , and . step the time,
 1-9 show static pose poses[0]..poses[8] (as many as the model has), 0 back to the animation,
-S skeleton, W wireframe, Esc quit.
+S skeleton, W wireframe, D dual-quaternion skinning (stage 6) on and off, Esc quit.
 
 )" + headless +
            R"(Window:
@@ -141,7 +150,9 @@ S skeleton, W wireframe, Esc quit.
   --wireframe          draw the mesh as wireframe
   --assets DIR         the model's folder (default: the project's assets/human): skeleton.bin or
                        bones.bin, mesh.bin or human.bin, pose_0.bin, pose_1.bin, ... (assets/FORMAT.md)
-  --shader FILE        the skinning vertex shader (default: this program's own)
+  --skinning lbs|dq    linear blend skinning (stage 3, the default) or dual quaternions (stage 6)
+  --shader FILE        stage 3's skinning vertex shader (default: this program's own)
+  --dq-shader FILE     stage 6's (default: this program's own)
   --help               this text
 )";
 }

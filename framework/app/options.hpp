@@ -16,7 +16,8 @@ struct app_options {
     int width = 512, height = 512;             // --size WxH
     std::filesystem::path out_dir = "renders"; // --out DIR
 
-    // Window: --pose K starts on static pose poses[K] (checked against the model once loaded); --frames N exits after N frames;
+    // Window: --pose K starts on static pose poses[K] (checked against the model once loaded); --frames N
+    // exits after N frames;
     // --screenshot FILE saves the last frame.
     std::optional<int> pose;
     std::optional<int> frames;
@@ -24,7 +25,9 @@ struct app_options {
 
     bool skeleton = false, wireframe = false; // --skeleton, --wireframe (both modes)
     std::filesystem::path assets;             // --assets DIR
-    std::filesystem::path vertex_shader;      // --shader FILE
+    std::filesystem::path vertex_shader;      // --shader FILE (stage 3's linear blend skinning)
+    std::filesystem::path dq_vertex_shader;   // --dq-shader FILE (stage 6's dual quaternions)
+    bool dual_quaternions = false;            // --skinning dq (the window's D key switches)
     std::filesystem::path shader_dir;         // the shared shaders (shading.frag, lines.*): set by main
     bool help = false;
 

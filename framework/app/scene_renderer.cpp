@@ -14,12 +14,11 @@ static void set_matrices(GLuint program, const glm::mat4& model, const glm::mat4
     glUniformMatrix4fv(glGetUniformLocation(program, "projection"), 1, GL_FALSE, glm::value_ptr(projection));
 }
 
-scene_renderer::scene_renderer(const model& m, const std::filesystem::path& vertex_shader,
+scene_renderer::scene_renderer(const model& m, const skinning_shaders& shaders, bool dual_quaternions,
                                const std::filesystem::path& shader_dir)
-    : model_(m), mesh_(m.skin) {
-    skin_program_ = load_program(vertex_shader, shader_dir / "shading.frag");
+    : model_(m), mesh_(m.skin), shaders_(shaders), shader_dir_(shader_dir) {
+    use_dual_quaternions(dual_quaternions);
     line_program_ = load_program(shader_dir / "lines.vert", shader_dir / "lines.frag");
-    bone_uniforms_ = find_bone_uniforms(skin_program_);
 
     glGenVertexArrays(1, &line_vao_);
     glBindVertexArray(line_vao_);
@@ -33,8 +32,19 @@ scene_renderer::scene_renderer(const model& m, const std::filesystem::path& vert
     glBindVertexArray(0);
 }
 
+void scene_renderer::use_dual_quaternions(bool on) {
+    skin_program& skin = skins_[on ? 1 : 0];
+    if (!skin.program) {
+        skin.program =
+            load_program(on ? shaders_.dual_quaternion : shaders_.linear_blend, shader_dir_ / "shading.frag");
+        skin.bone_uniforms = find_bone_uniforms(skin.program);
+    }
+    current_ = on ? 1 : 0;
+}
+
 scene_renderer::~scene_renderer() {
-    glDeleteProgram(skin_program_);
+    for (const skin_program& skin : skins_)
+        if (skin.program) glDeleteProgram(skin.program);
     glDeleteProgram(line_program_);
     glDeleteVertexArrays(1, &line_vao_);
     glDeleteBuffers(1, &line_buffer_);
@@ -51,12 +61,13 @@ void scene_renderer::draw(const std::vector<bone_pose>& bone_poses, const orbit_
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_CULL_FACE);
 
-    glUseProgram(skin_program_);
-    set_matrices(skin_program_, model_matrix(), view, projection);
+    const skin_program& skin = skins_[current_];
+    glUseProgram(skin.program);
+    set_matrices(skin.program, model_matrix(), view, projection);
     const glm::vec3 eye = camera.position();
-    glUniform3f(glGetUniformLocation(skin_program_, "camera_position"), eye.x, eye.y, eye.z);
-    glUniform3f(glGetUniformLocation(skin_program_, "albedo"), 0.78f, 0.62f, 0.52f);
-    upload_bone_uniforms(bone_uniforms_, bone_poses); // stage 2
+    glUniform3f(glGetUniformLocation(skin.program, "camera_position"), eye.x, eye.y, eye.z);
+    glUniform3f(glGetUniformLocation(skin.program, "albedo"), 0.78f, 0.62f, 0.52f);
+    upload_bone_uniforms(skin.bone_uniforms, bone_poses); // stage 2
 
     glPolygonMode(GL_FRONT_AND_BACK, options.wireframe ? GL_LINE : GL_FILL);
     mesh_.draw();

@@ -23,8 +23,9 @@ struct view_state {
     draw_options draw;
     double time = 0.0;
     bool paused = false;
-    int static_pose = -1; // -1: the animation; k: poses[k] alone (stage 1)
-    int pose_count = 0;   // of the model: keys past its last pose do nothing
+    int static_pose = -1;          // -1: the animation; k: poses[k] alone (stage 1)
+    int pose_count = 0;            // of the model: keys past its last pose do nothing
+    bool dual_quaternions = false; // D: stage 6's skinning, switched to before the next frame
     bool dragging = false;
     double last_x = 0.0, last_y = 0.0;
 };
@@ -72,6 +73,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         break;
     case GLFW_KEY_S:
         s.draw.skeleton = !s.draw.skeleton;
+        break;
+    case GLFW_KEY_D:
+        s.dual_quaternions = !s.dual_quaternions;
         break;
     case GLFW_KEY_W:
         s.draw.wireframe = !s.draw.wireframe;
@@ -149,12 +153,14 @@ int run_window(const model& m, const app_options& options, const std::string& ti
                                  std::to_string(m.poses.size()) + " poses, 0 to " +
                                  std::to_string(m.poses.size() - 1));
     glfw_window window(title);
-    scene_renderer renderer(m, options.vertex_shader, options.shader_dir);
+    scene_renderer renderer(m, {options.vertex_shader, options.dq_vertex_shader}, options.dual_quaternions,
+                            options.shader_dir);
 
     view_state state;
     state.draw = {options.skeleton, options.wireframe};
     state.pose_count = static_cast<int>(m.poses.size());
     state.static_pose = options.pose.value_or(-1);
+    state.dual_quaternions = options.dual_quaternions;
     glfwSetWindowUserPointer(window.handle, &state);
     glfwSetKeyCallback(window.handle, on_key);
     glfwSetMouseButtonCallback(window.handle, on_mouse_button);
@@ -169,6 +175,13 @@ int run_window(const model& m, const app_options& options, const std::string& ti
         const double now = glfwGetTime();
         if (!state.paused) state.time = advance_time(state.time, now - last);
         last = now;
+
+        if (state.dual_quaternions != renderer.dual_quaternions()) try {
+                renderer.use_dual_quaternions(state.dual_quaternions);
+            } catch (const std::exception& e) { // a shader that does not compile: told, and drawn as before
+                std::cerr << e.what() << '\n';
+                state.dual_quaternions = renderer.dual_quaternions();
+            }
 
         int width = 0, height = 0;
         glfwGetFramebufferSize(window.handle, &width, &height);
@@ -192,8 +205,9 @@ int run_window(const model& m, const app_options& options, const std::string& ti
             char text[160];
             const std::string shown =
                 state.static_pose >= 0 ? "pose " + std::to_string(state.static_pose) : "t = ";
-            std::snprintf(text, sizeof text, "%s - %s%s - %.0f fps%s", title.c_str(), shown.c_str(),
-                          state.static_pose >= 0 ? "" : std::to_string(state.time).substr(0, 5).c_str(), fps,
+            std::snprintf(text, sizeof text, "%s - %s%s - %s - %.0f fps%s", title.c_str(), shown.c_str(),
+                          state.static_pose >= 0 ? "" : std::to_string(state.time).substr(0, 5).c_str(),
+                          renderer.dual_quaternions() ? "dual quaternions" : "linear blend", fps,
                           state.paused ? " - paused" : "");
             glfwSetWindowTitle(window.handle, text);
         }

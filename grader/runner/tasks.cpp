@@ -58,7 +58,8 @@ std::string compose(const task_context& context, wire_reader& in) {
 // (its outputs must match what the fragment shader reads). Throws shader_failure.
 struct student_program {
     GLuint program = 0;
-    bool drawn = true; // whether the shader writes gl_Position: transform feedback cannot capture it otherwise
+    bool drawn =
+        true; // whether the shader writes gl_Position: transform feedback cannot capture it otherwise
 };
 
 student_program link_student_shader(const task_context& context) {
@@ -233,8 +234,8 @@ std::string frames(const task_context& context, wire_reader& in) {
     if (width < 16 || height < 16 || width > 4096 || height > 4096) throw runner_failure("bad image size");
     std::unique_ptr<fw::scene_renderer> renderer;
     try {
-        renderer =
-            std::make_unique<fw::scene_renderer>(m, context.vertex_shader, context.source_dir / "shaders");
+        renderer = std::make_unique<fw::scene_renderer>(m, fw::skinning_shaders{context.vertex_shader, {}},
+                                                        false, context.source_dir / "shaders");
     } catch (const fw::shader_error& e) {
         throw shader_failure(e.what());
     }

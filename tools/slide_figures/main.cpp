@@ -45,7 +45,8 @@ void render_rest_pose(const std::filesystem::path& file, const std::string& size
         throw std::runtime_error("size '" + size + "' is not WIDTHxHEIGHT");
     const model m = fw::load_model(model_dir);
     fw::headless_context context;
-    fw::scene_renderer renderer(m, source_dir / "reference" / "skinning.vert", source_dir / "shaders");
+    fw::scene_renderer renderer(m, {source_dir / "reference" / "skinning.vert", {}}, false,
+                                source_dir / "shaders");
     fw::render_target target(width, height);
     target.bind();
     const std::vector<bone_pose> rest(m.bones.size()); // identity: the model as modelled

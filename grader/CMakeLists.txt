@@ -75,6 +75,7 @@ add_library(grader_messages STATIC
   messages/catalog.cpp
   messages/language.cpp
   messages/russian_animation_checks.cpp
+  messages/russian_bonus_checks.cpp
   messages/russian_grading.cpp
   messages/russian_reports.cpp
   messages/russian_static_checks.cpp
@@ -110,9 +111,11 @@ add_library(grader_core STATIC
   checks/images.cpp
   checks/stage1_static_pose.cpp
   checks/stage2_bone_uniforms.cpp
+  checks/skinning_capture.cpp
   checks/stage3_skinning.cpp
   checks/stage4_interpolation.cpp
   checks/stage5_easing.cpp
+  checks/stage6_dual_quaternions.cpp
   checks/timing.cpp
   images/image_service.cpp
   intake/archive.cpp
@@ -148,6 +151,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/instructor_only/mistake_models.cpp)
   target_sources(grader_core PRIVATE
     instructor_only/blend_ways.cpp
     instructor_only/composition_ways.cpp
+    instructor_only/dq_skinning_ways.cpp
     instructor_only/easing_ways.cpp
     instructor_only/mistake_models.cpp
     instructor_only/skinning_ways.cpp

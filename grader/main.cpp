@@ -308,7 +308,8 @@ std::string settings_fingerprint(const grader::grade_request& request, const arg
         f.add_file(request.golden_file);
     else
         f.add_file(request.recipe.reference_library_dir / "libstages.so")
-            .add_file(request.recipe.source_dir / "reference/skinning.vert");
+            .add_file(request.recipe.source_dir / "reference/skinning.vert")
+            .add_file(request.recipe.source_dir / "reference/skinning_dq.vert");
     if (!args.config.empty()) f.add_file(args.config);
     if (!hidden.empty()) f.add_file(hidden);
     f.add(args.no_hidden ? "no hidden" : "").add(request.golden ? "public" : "");

@@ -131,6 +131,9 @@ skinning_test(test_watch DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>"
   GRADER_CACHE_DIR="${CMAKE_BINARY_DIR}/grader-cache")
 # The similarity check of a class with the real tester (similarity-tester), in the test's own process.
 skinning_test(test_similarity LIBS grader_core grader_report nlohmann_json::nlohmann_json)
+# Stage 6 (bonus): its cases graded as classes, on both models, in both languages, in public mode.
+skinning_test(test_stage6 LIBS nlohmann_json::nlohmann_json FIXTURES golden
+  DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" GOLDEN_FILE="${CMAKE_BINARY_DIR}/golden/public.golden")
 skinning_test(test_grader_class LIBS nlohmann_json::nlohmann_json PkgConfig::ARCHIVE
   DEFINITIONS GRADE_PROGRAM="$<TARGET_FILE:grade>" SANITIZED_BUILD=$<BOOL:${SKINNING_SANITIZE}>)
 skinning_test(test_intake LIBS grader_core PkgConfig::ARCHIVE)

@@ -20,4 +20,10 @@ check_result check_stage4(const grading_context& context);
 check_result check_stage5(const grading_context& context);
 check_result check_images(const grading_context& context);
 
+// Stage 6 (bonus): the student's skinning_dq.vert (context.student_dq_shader) against the
+// reference's, which answers the skinning request as task reference_dq_skinning.
+inline constexpr task reference_dq_skinning = static_cast<task>(201);
+check_result check_stage6(const grading_context& context,
+                          const std::vector<std::vector<bone_pose>>& reference_globals);
+
 } // namespace grader

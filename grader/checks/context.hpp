@@ -21,6 +21,8 @@ struct grading_context {
     const task_source& reference;      // a child running the reference, or its recorded answers
     const task_runner& student_shader; // the student's skinning.vert alone (no stage functions)
     std::filesystem::path out_dir;     // where the images go
+    // Stage 6: the student's skinning_dq.vert alone; null where the submission has none.
+    const task_runner* student_dq_shader = nullptr;
 };
 
 // The inputs stages 1 and 3 share: the model's six poses, then seeded random ones.

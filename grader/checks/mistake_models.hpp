@@ -23,6 +23,7 @@ inline constexpr task composition_ways = static_cast<task>(101); // stage 1: the
 inline constexpr task blend_ways = static_cast<task>(102);       // stage 4: the interpolate request
 inline constexpr task easing_ways = static_cast<task>(103);      // stage 5: the ease request
 inline constexpr task skinning_ways = static_cast<task>(104);    // stage 3: the skinning request's sets
+inline constexpr task dq_skinning_ways = static_cast<task>(105); // stage 6: a skinning request
 
 // Stage 1's ways of composing a bone's transform from its parent's, part by part: how many of
 // each, in the order stage1_static_pose.cpp names them (0 is the right way).
@@ -36,6 +37,10 @@ inline constexpr std::size_t rotation_blend_count = 8, mix_blend_count = 7;
 // blend the two bones' matrices first and move the normal by the blend.
 inline constexpr std::size_t point_skinning_way_count = 9, normal_skinning_way_count = 8,
                              blended_normal_way_count = 2;
+
+// Stage 6's ways of dual-quaternion skinning, in the order stage6_dual_quaternions.cpp names them (0
+// is the right way), each giving a vertex's world position, and its world normal.
+inline constexpr std::size_t dq_point_way_count = 12, dq_normal_way_count = 6;
 
 // The known easings stage 5 names, in order.
 std::size_t known_easing_count();

@@ -8,6 +8,7 @@
 #include "checks/checks.hpp"
 #include "checks/compare.hpp"
 #include "checks/mistake_models.hpp"
+#include "checks/skinning_capture.hpp"
 #include "messages/translate.hpp"
 #include "runner/wire.hpp"
 
@@ -31,54 +32,9 @@ constexpr int drawn = 0, world = 1, normals = 2, outputs = 3;
 // world position its smaller rest; the normals shade the whole picture.
 constexpr double share[outputs] = {0.45, 0.15, 0.40};
 
-struct skinned {
-    glm::vec3 position, normal;
-    glm::vec4 clip; // gl_Position
-};
-using frame = std::vector<skinned>;
-
 // An output as a 4-vector, to compare: a world position or a normal with w = 0.
 glm::vec4 output_of(const skinned& v, int part) {
     return part == drawn ? v.clip : glm::vec4(part == world ? v.position : v.normal, 0.f);
-}
-
-struct test_matrices {
-    glm::mat4 model, view, projection;
-};
-
-// Not the app's matrices: a translation and a turn that no skinning mistake can hide behind, and
-// a camera with a view and a perspective that is not the identity, so that a matrix left out of
-// gl_Position, or put in the wrong order, shows.
-test_matrices test_camera() {
-    return {glm::rotate(glm::translate(glm::mat4(1.f), {0.3f, -0.2f, 0.5f}), glm::radians(-90.f),
-                        glm::vec3(1, 0, 0)),
-            glm::lookAt(glm::vec3(0.8f, 1.5f, 3.2f), glm::vec3(0.3f, 0.7f, 0.5f), glm::vec3(0, 1, 0)),
-            glm::perspective(glm::radians(60.f), 1.25f, 0.1f, 20.f)};
-}
-
-// The three matrices, as both stage 3 requests begin: model, view, projection.
-void put_test_matrices(fw::byte_writer& request, const test_matrices& m) {
-    for (const glm::mat4& matrix : {m.model, m.view, m.projection}) put_mat4(request, matrix);
-}
-
-struct captured {
-    std::vector<frame> frames;
-    bool drawn = true; // whether the shader writes gl_Position at all
-};
-
-captured read_frames(const std::string& payload, std::size_t sets, std::size_t vertices) {
-    wire_reader in(payload);
-    if (in.u32() != sets || in.u32() != vertices) throw wire_error(tr("wrong counts in the reply"));
-    captured result{std::vector<frame>(sets, frame(vertices))};
-    result.drawn = in.u32() != 0;
-    for (frame& f : result.frames)
-        for (skinned& v : f) {
-            v.position = in.vec3(), v.normal = in.vec3(), v.clip = in.vec4();
-            // The fragment shader normalises what it gets: a shader that leaves that to it is right.
-            if (const float length = glm::length(v.normal); length > 0.f) v.normal /= length;
-        }
-    in.expect_end();
-    return result;
 }
 
 // How a shader may skin: each piece (what one bone does to a point or a normal, how the two bones
@@ -369,8 +325,8 @@ glm::vec4 skin_vertex(const vertex& v, const bone_moves& moves, const std::vecto
     glm::vec3 sum;
     if (normal && rule.way >= normal_skinning_way_count) {
         const std::vector<std::size_t>& slots = normal_weighings();
-        const auto slot = static_cast<std::size_t>(
-            std::find(slots.begin(), slots.end(), rule.weighing) - slots.begin());
+        const auto slot =
+            static_cast<std::size_t>(std::find(slots.begin(), slots.end(), rule.weighing) - slots.begin());
         sum = moves.blended[first].at(slot * blended_normal_way_count + rule.way - normal_skinning_way_count);
     } else {
         const glm::vec3(&by)[2] = normal ? moves.normal[first][rule.way] : moves.point[first][rule.way];
@@ -439,9 +395,10 @@ bool drawn_from_world(const std::vector<frame>& got, const test_matrices& m, flo
 }
 
 // Each vertex's largest distance from the reference's output `part` over the frames.
-std::vector<worst_case> worst_vertices(const grading_context& context, const std::vector<std::uint32_t>& graded,
-                                       const std::vector<frame>& want, const std::vector<frame>& got, int part,
-                                       float tol) {
+std::vector<worst_case> worst_vertices(const grading_context& context,
+                                       const std::vector<std::uint32_t>& graded,
+                                       const std::vector<frame>& want, const std::vector<frame>& got,
+                                       int part, float tol) {
     std::vector<worst_case> all;
     const std::vector<vertex>& vertices = context.human.skin.vertices;
     for (std::size_t i = 0; i < graded.size(); ++i) {
@@ -454,8 +411,7 @@ std::vector<worst_case> worst_vertices(const grading_context& context, const std
         }
         const vertex& v = vertices[graded[i]];
         const std::string index = std::to_string(graded[i]), first = std::to_string(v.bone_id[0]),
-                          second = std::to_string(v.bone_id[1]),
-                          which = test_pose_name(context, at);
+                          second = std::to_string(v.bone_id[1]), which = test_pose_name(context, at);
         all.push_back({part == normals ? tr("normal of vertex {0} (bones {1}, {2}), worst in {3}",
                                             {index, first, second, which})
                        : part == world ? tr("position of vertex {0} (bones {1}, {2}), worst in {3}",
@@ -469,7 +425,7 @@ std::vector<worst_case> worst_vertices(const grading_context& context, const std
 
 // What the rules are tried on: the vertices searched (a few of those graded) and their inputs.
 struct search_inputs {
-    const std::vector<vertex>& vertices;    // the model's
+    const std::vector<vertex>& vertices;      // the model's
     const std::vector<std::uint32_t>& graded; // the indices of the vertices graded, in their order
     const std::vector<search_vertex>& searched;
     const std::vector<std::vector<bone_pose>>& globals; // the sets of transforms
@@ -477,7 +433,8 @@ struct search_inputs {
 };
 
 // Whether a shader skinning by `rule` gives the searched vertices' outputs `part` the student's gave.
-bool rule_fits(const search_inputs& in, const std::vector<frame>& got, skinning_rule rule, int part, float tol) {
+bool rule_fits(const search_inputs& in, const std::vector<frame>& got, skinning_rule rule, int part,
+               float tol) {
     for (std::size_t f = 0; f < got.size(); ++f)
         for (const search_vertex& s : in.searched) {
             const glm::vec4 want =
@@ -518,10 +475,9 @@ std::optional<skinning_rule> rule_taken(const search_inputs& in, const std::vect
 std::string rule_text(skinning_rule rule, int part) {
     const bool normal = part == normals;
     std::string text;
-    for (const words piece :
-         {way_name(part, rule.way), weighings[rule.weighing].name,
-          (normal ? normal_model_places : point_model_places)[rule.place].second,
-          cameras[rule.camera].name}) {
+    for (const words piece : {way_name(part, rule.way), weighings[rule.weighing].name,
+                              (normal ? normal_model_places : point_model_places)[rule.place].second,
+                              cameras[rule.camera].name}) {
         const std::string said = piece();
         if (!said.empty()) text = text.empty() ? said : tr("{0}; and {1}", {text, said});
     }
@@ -545,8 +501,7 @@ std::string shared_mistake(const skinning_rule& p, const skinning_rule& n) {
         return tr("the scale is ignored: a bone maps p to bone_scale * rotate(bone_rotation, p) + "
                   "bone_translation");
     for (const auto& [point, normal] : same_way)
-        if (p.way == point && n.way == normal && placed_right && weighed_right)
-            return point_ways[point]();
+        if (p.way == point && n.way == normal && placed_right && weighed_right) return point_ways[point]();
     if (p.way == 0 && n.way == 0 && p.weighing == n.weighing && p.weighing != 0 && p.place == 0 &&
         n.place == 0)
         return weighings[p.weighing].name();
@@ -603,7 +558,8 @@ std::vector<std::size_t> searched_places(const std::vector<vertex>& vertices,
         const vertex& v = vertices[graded[i]];
         if (v.bone_id[0] == v.bone_id[1] || std::min(v.bone_weight[0], v.bone_weight[1]) < 26) continue;
         const std::pair<int, int> pair{v.bone_id[0], v.bone_id[1]};
-        auto at = std::find_if(by_pair.begin(), by_pair.end(), [&](const auto& p) { return p.first == pair; });
+        auto at =
+            std::find_if(by_pair.begin(), by_pair.end(), [&](const auto& p) { return p.first == pair; });
         if (at == by_pair.end()) at = by_pair.insert(by_pair.end(), {pair, {}});
         at->second.push_back(i);
     }
@@ -676,14 +632,9 @@ check_result check_stage3(const grading_context& context,
     const test_matrices matrices = test_camera();
     const std::vector<vertex>& vertices = context.human.skin.vertices;
     const std::vector<std::uint32_t> graded = graded_vertices(vertices, context.config.hidden_inputs);
-    fw::byte_writer request;
-    put_test_matrices(request, matrices);
-    request.u32(static_cast<std::uint32_t>(graded.size()));
-    for (const std::uint32_t i : graded) request.u32(i);
-    request.u32(static_cast<std::uint32_t>(reference_globals.size()));
-    for (const auto& g : reference_globals) put_bone_poses(request, g);
+    const std::string request = skinning_request(matrices, graded, reference_globals);
 
-    const task_reply expected_reply = context.reference.run(task::skinning, request.data());
+    const task_reply expected_reply = context.reference.run(task::skinning, request);
     if (!expected_reply.ok)
         throw grader_error(tr("the reference failed stage 3: {0}", {expected_reply.problem}));
     const std::vector<frame> expected =
@@ -691,7 +642,7 @@ check_result check_stage3(const grading_context& context,
     const std::vector<search_vertex> searched = bone_moves_of(context, matrices, reference_globals, graded);
     const search_inputs search{vertices, graded, searched, reference_globals, matrices};
 
-    const task_reply reply = context.student_shader.run(task::skinning, request.data());
+    const task_reply reply = context.student_shader.run(task::skinning, request);
     if (!reply.ok) {
         if (reply.status == reply_status::shader_error) {
             result.outcome = verdict::fail;
@@ -808,7 +759,8 @@ check_result check_stage3(const grading_context& context,
                          {number(tol[0]), number(tol[1])}));
     failed(result, verdict::fail, diagnosis, details);
     const int worst = wrong[drawn].first >= 0 ? drawn : !right[world] ? world : normals;
-    if (!right[worst]) result.worst = worst_vertices(context, graded, expected, got, worst, tolerance_of(tol, worst));
+    if (!right[worst])
+        result.worst = worst_vertices(context, graded, expected, got, worst, tolerance_of(tol, worst));
     result.points = 0;
     for (int part = 0; part < outputs; ++part)
         if (right[part]) result.points += result.max_points * share[part];

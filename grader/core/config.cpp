@@ -241,6 +241,9 @@ grader_config parse_config(std::string_view text, const std::string& name, const
     section points = root.sub("points");
     for (auto& [id, value] : c.points) points.read(id.c_str(), value, 0, 1e6);
     points.finish();
+    section bonus = root.sub("bonus");
+    for (auto& [id, value] : c.bonus) bonus.read(id.c_str(), value, 0, 1e6);
+    bonus.finish();
     // Animation time starts at 0; a negative time is nothing the practice asks a student about.
     root.read_list("times", c.times, 0, std::numeric_limits<float>::max());
     root.read_list("image_times", c.image_times, 0, std::numeric_limits<float>::max());
@@ -277,6 +280,9 @@ grader_config parse_config(std::string_view text, const std::string& name, const
     section hidden_points = hidden.sub("points");
     for (auto& [id, value] : c.hidden.points) hidden_points.read(id.c_str(), value, 0, 1e6);
     hidden_points.finish();
+    section hidden_bonus = hidden.sub("bonus");
+    for (auto& [id, value] : c.hidden.bonus) hidden_bonus.read(id.c_str(), value, 0, 1e6);
+    hidden_bonus.finish();
     hidden.read_flag("details", c.hidden.details);
     hidden.finish();
     if (c.hidden.enabled && (c.hidden.times.empty() || c.hidden.image_times.empty()))

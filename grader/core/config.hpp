@@ -39,12 +39,17 @@ struct hidden_settings {
     std::vector<std::filesystem::path> models; // other model folders, relative to the project
     std::map<std::string, double> points{{"stage1", 10}, {"stage2", 7.5}, {"stage3", 12.5},
                                          {"stage4", 10}, {"stage5", 5},   {"images", 5}};
+    std::map<std::string, double> bonus{{"stage6", 5}}; // a bonus stage's hidden check, when it is graded
     bool details = true; // whether console and report.md show their details (report.json always does)
 };
 
 struct grader_config {
     std::map<std::string, double> points{{"stage1", 20}, {"stage2", 15}, {"stage3", 25},
                                          {"stage4", 20}, {"stage5", 10}, {"images", 10}};
+    // Bonus stages: graded only with points above 0, which add to the total but not to the maximum.
+    // Stage 6, dual-quaternion skinning, is off by default (grader/config/stage6.json turns it on).
+    std::map<std::string, double> bonus{{"stage6", 0}};
+    bool graded(const std::string& bonus_stage) const { return bonus.at(bonus_stage) > 0; }
     // Set times for stage 4 and for images: fractions, exact integers, the wrap from the last pose
     // to the first, and a time many loops later.
     std::vector<float> times{0.f, 0.35f, 1.f, 2.5f, 3.75f, 5.f, 5.6f, 6.f, 13.25f, 1000.4f};

@@ -47,14 +47,16 @@ double grade_report::points() const {
 }
 
 double grade_report::max_points() const {
-    return std::accumulate(checks.begin(), checks.end(), 0.0,
-                           [](double sum, const check_result& c) { return sum + c.max_points; });
+    return std::accumulate(checks.begin(), checks.end(), 0.0, [](double sum, const check_result& c) {
+        return c.bonus ? sum : sum + c.max_points;
+    });
 }
 
 // An empty report means nothing was graded (the grader itself broke), which must not read as success.
 bool grade_report::all_passed() const {
-    return !checks.empty() && std::all_of(checks.begin(), checks.end(),
-                                          [](const check_result& c) { return c.outcome == verdict::pass; });
+    return !checks.empty() && std::all_of(checks.begin(), checks.end(), [](const check_result& c) {
+        return c.bonus || c.outcome == verdict::pass;
+    });
 }
 
 } // namespace grader

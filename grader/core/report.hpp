@@ -69,10 +69,12 @@ struct check_result {
     std::vector<std::string> notes{};
     // An instructor's check on inputs the student kit never sees (grading/hidden_checks.hpp).
     bool hidden = false;
-    std::vector<worst_case> worst{};     // stages 1 and 3, when they fail: at most 5
-    std::vector<frame_picture> frames{}; // the images check
-    std::vector<strip_picture> strip{};  // the images check
-    sampled_curve curve{};               // stage 5
+    // A bonus stage's check (stage 6): its points add to the total, its maximum not to the report's.
+    bool bonus = false;
+    std::vector<worst_case> worst{};       // stages 1 and 3, when they fail: at most 5
+    std::vector<frame_picture> frames{};   // the images check
+    std::vector<strip_picture> strip{};    // the images check
+    sampled_curve curve{};                 // stage 5
     error_cause cause = error_cause::none; // verdict::error only
 };
 
@@ -106,8 +108,9 @@ struct grade_report {
     hidden_summary hidden;
     std::vector<std::string> ignored_files; // files in the submission folder that were not used
     std::vector<std::string> protections;   // what confined the student's code (sandbox.hpp)
-    double points() const;
-    double max_points() const;
+    double points() const;                  // bonus points included
+    double max_points() const;              // without the bonus stages': 100 of 100 passes every stage
+    // Every check but the bonus stages' passed.
     bool all_passed() const;
 };
 

@@ -251,22 +251,24 @@ task_reply task_runner::run_child_task(task t, const std::string& request) const
         return reply;
     }
     if (outcome.cpu_limit) {
-        reply.problem = tr("timed out after {0} s of CPU time (an endless loop?)",
-                           {seconds_text(limits_.cpu_seconds)});
+        reply.problem =
+            tr("timed out after {0} s of CPU time (an endless loop?)", {seconds_text(limits_.cpu_seconds)});
         return reply;
     }
     if (waited(outcome, limits_) && machine_was_busy(outcome)) {
-        reply.problem = tr("not finished after {0} s, twice: the machine was too busy (it waited {1} s for a "
-                           "processor and ran {2} s)",
-                           {seconds_text(limits_.wall_seconds), seconds_text(round_to_tenths(outcome.waiting_seconds)),
-                            seconds_text(round_to_tenths(outcome.cpu_seconds))});
+        reply.problem =
+            tr("not finished after {0} s, twice: the machine was too busy (it waited {1} s for a "
+               "processor and ran {2} s)",
+               {seconds_text(limits_.wall_seconds), seconds_text(round_to_tenths(outcome.waiting_seconds)),
+                seconds_text(round_to_tenths(outcome.cpu_seconds))});
         reply.blame = fault::machine;
         return reply;
     }
     if (waited(outcome, limits_)) {
-        reply.problem = tr("waited {0} s without finishing, twice, having run only {1} s: a sleep, or a call "
-                           "that blocks?",
-                           {seconds_text(limits_.wall_seconds), seconds_text(round_to_tenths(outcome.cpu_seconds))});
+        reply.problem =
+            tr("waited {0} s without finishing, twice, having run only {1} s: a sleep, or a call "
+               "that blocks?",
+               {seconds_text(limits_.wall_seconds), seconds_text(round_to_tenths(outcome.cpu_seconds))});
         return reply;
     }
     if (outcome.timed_out) {

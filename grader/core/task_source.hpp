@@ -19,9 +19,9 @@ struct task_reply {
     bool ok = false;
     reply_status status = reply_status::runner_error;
     fault blame = fault::student; // when not ok
-    std::string payload; // when ok
-    std::string problem; // when not ok: "crashed with a segmentation fault (SIGSEGV)", ...
-    std::string output;  // what the child printed (capped), for the report's details
+    std::string payload;          // when ok
+    std::string problem;          // when not ok: "crashed with a segmentation fault (SIGSEGV)", ...
+    std::string output;           // what the child printed (capped), for the report's details
 };
 
 class task_source {

@@ -58,8 +58,8 @@ struct timed {
 std::string reference_salt(const grade_request& request, const std::filesystem::path& model_dir) {
     fingerprint f;
     f.add_file(request.recipe.runner).add_file(request.recipe.reference_library_dir / "libstages.so");
-    for (const char* file : {"reference/skinning.vert", "shaders/shading.frag", "shaders/lines.vert",
-                             "shaders/lines.frag", "grader/shaders/uniform_probe.vert"})
+    for (const char* file : {"reference/skinning.vert", "reference/skinning_dq.vert", "shaders/shading.frag",
+                             "shaders/lines.vert", "shaders/lines.frag", "grader/shaders/uniform_probe.vert"})
         f.add_file(request.recipe.source_dir / file);
     f.add_folder(model_dir);
     return f.hex();
@@ -126,14 +126,29 @@ std::vector<check_result> run_checks(std::vector<std::function<check_result()>> 
     return results;
 }
 
-// What every grading of one submission shares: its build, its sandbox, its copied shader.
+// What every grading of one submission shares: its build, its sandbox, its copied shaders.
 struct grading_setup {
     const grade_request& request;
     const stages_build& build;
     const sandbox& box;
     process_limits limits;
-    std::filesystem::path shader; // the student's, where the children's user may read it
-    std::filesystem::path work;   // the children's scratch folders
+    std::filesystem::path shader;    // the student's, where the children's user may read it
+    std::filesystem::path dq_shader; // the same for stage 6's; empty where the submission has none
+    std::filesystem::path work;      // the children's scratch folders
+};
+
+// The reference's answers, with stage 6's skinning request answered by a second child of the
+// reference, the one with skinning_dq.vert: a task of its own, so that the golden data keep the two
+// shaders' answers to the same request apart.
+class with_dq_reference : public task_source {
+  public:
+    with_dq_reference(const task_source& reference, const task_source& dq) : reference_(reference), dq_(dq) {}
+    task_reply run(task t, const std::string& request) const override {
+        return t == reference_dq_skinning ? dq_.run(task::skinning, request) : reference_.run(t, request);
+    }
+
+  private:
+    const task_source &reference_, &dq_;
 };
 
 // The six checks on `m` (in `model_dir`) with `config`, against the reference run as a child, or
@@ -150,24 +165,41 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
     task_runner student_shader(request.recipe, request.recipe.no_stages_library_dir, s.shader, model_dir,
                                work / "student-shader", s.limits, s.box);
     for (task_runner* runner : {&student, &student_shader}) runner->keep_compiled_shaders(request.cache_dir);
-    std::optional<task_runner> reference_runner;
+    std::optional<task_runner> student_dq_shader;
+    if (!s.dq_shader.empty()) {
+        student_dq_shader.emplace(request.recipe, request.recipe.no_stages_library_dir, s.dq_shader,
+                                  model_dir, work / "student-dq-shader", s.limits, s.box);
+        student_dq_shader->keep_compiled_shaders(request.cache_dir);
+    }
+    std::optional<task_runner> reference_runners[2]; // skinning.vert, skinning_dq.vert
+    std::optional<with_dq_reference> reference;
     if (!golden) {
-        reference_runner.emplace(request.recipe, request.recipe.reference_library_dir,
-                                 request.recipe.source_dir / "reference/skinning.vert", model_dir,
-                                 work / "reference", s.limits, s.box);
-        reference_runner->cache_replies(request.cache_dir / "reference-replies",
-                                        reference_salt(request, model_dir));
-        reference_runner->keep_compiled_shaders(request.cache_dir);
+        for (int k = 0; k < 2; ++k) {
+            reference_runners[k].emplace(request.recipe, request.recipe.reference_library_dir,
+                                         request.recipe.source_dir / (k == 0 ? "reference/skinning.vert"
+                                                                             : "reference/skinning_dq.vert"),
+                                         model_dir, work / (k == 0 ? "reference" : "reference-dq"), s.limits,
+                                         s.box);
+            reference_runners[k]->cache_replies(request.cache_dir / "reference-replies",
+                                                reference_salt(request, model_dir) + (k == 0 ? "" : "-dq"));
+            reference_runners[k]->keep_compiled_shaders(request.cache_dir);
+        }
+        reference.emplace(*reference_runners[0], *reference_runners[1]);
     }
     // The reference's answers, and the mistake models' (checks/mistake_models.hpp): from the golden
     // data in public mode, else from the reference and the instructor's code.
     std::unique_ptr<task_source> with_models;
-    if (!golden) with_models = with_mistake_models(*reference_runner, m);
+    if (!golden) with_models = with_mistake_models(*reference, m);
     const task_source& answers = golden ? static_cast<const task_source&>(*golden) : *with_models;
     std::optional<recording_source> recorder;
     if (record) recorder.emplace(answers);
-    const grading_context context{config,         m,      student, recorder ? *recorder : answers,
-                                  student_shader, out_dir};
+    const grading_context context{config,
+                                  m,
+                                  student,
+                                  recorder ? *recorder : answers,
+                                  student_shader,
+                                  out_dir,
+                                  student_dq_shader ? &*student_dq_shader : nullptr};
     const auto reference_globals = reference_compositions(context);
 
     const stages_build& build = s.build;
@@ -177,6 +209,9 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
         if (build.ok) return run;
         return [&, id, title] { return not_compiled(context, id, title, build); };
     };
+    // Stage 6 is a bonus, graded where the config gives it points; the golden data hold its answers
+    // whatever the config, so that the kit can grade it.
+    const bool stage6 = config.graded("stage6"), stage6_asked = stage6 || record;
     std::vector<check_result> checks = run_checks(
         {
             compiled([&] { return check_stage1(context, reference_globals); }, "stage1",
@@ -189,12 +224,14 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
                      tr("Stage 4. Interpolation between the poses")),
             compiled([&] { return check_stage5(context); }, "stage5", tr("Stage 5. Easing")),
             compiled([&] { return check_images(context); }, "images", tr("Images: the whole animation")),
+            [&] { return stage6_asked ? check_stage6(context, reference_globals) : check_result{}; },
         },
-        {2, 5, 1, 0, 3, 4}); // stage 3 and the images render hundreds of thousands of vertices
+        {2, 5, 6, 1, 0, 3, 4}); // stage 3 and the images render hundreds of thousands of vertices
+    if (!stage6) checks.pop_back();
 
     // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
-    check_result& images = checks.back();
-    const bool nothing_done = std::all_of(checks.begin(), checks.end() - 1, [](const check_result& c) {
+    check_result& images = checks[5];
+    const bool nothing_done = std::all_of(checks.begin(), checks.begin() + 5, [](const check_result& c) {
         return c.outcome == verdict::not_implemented;
     });
     if (nothing_done && images.outcome == verdict::fail)
@@ -228,7 +265,8 @@ void check_children_can_reach(const grade_request& request, const sandbox& box) 
                                              request.model_dir,
                                              recipe.source_dir / "shaders",
                                              recipe.source_dir / "grader/shaders",
-                                             recipe.source_dir / "reference/skinning.vert"};
+                                             recipe.source_dir / "reference/skinning.vert",
+                                             recipe.source_dir / "reference/skinning_dq.vert"};
     paths.insert(paths.end(), recipe.include_dirs.begin(), recipe.include_dirs.end());
     if (request.config.hidden.enabled)
         for (const std::filesystem::path& m : request.config.hidden.models)
@@ -282,7 +320,11 @@ grade_report grade(const grade_request& request) {
     std::filesystem::create_directories(shader.parent_path());
     std::filesystem::copy_file(request.work.vertex_shader, shader,
                                std::filesystem::copy_options::overwrite_existing);
-    const grading_setup setup{request, build, box, stage_limits, shader, work};
+    std::filesystem::path dq_shader;
+    if (!request.work.dq_shader.empty())
+        std::filesystem::copy_file(request.work.dq_shader, dq_shader = work / "submission" / dq_shader_file,
+                                   std::filesystem::copy_options::overwrite_existing);
+    const grading_setup setup{request, build, box, stage_limits, shader, dq_shader, work};
     // The reference: a child process like the student's, or its answers recorded in the kit.
     std::optional<golden_source> golden;
     if (request.golden) golden.emplace(request.golden, request.golden_file);

@@ -46,8 +46,10 @@ check_result combine_hidden(const check_result& public_result, const std::vector
     r.id = public_result.id + ".hidden";
     r.title = tr("{0} (hidden)", {public_result.title});
     r.hidden = true;
-    const auto points = config.hidden.points.find(public_result.id);
-    r.max_points = points == config.hidden.points.end() ? 0.0 : points->second;
+    r.bonus = public_result.bonus;
+    const std::map<std::string, double>& table = r.bonus ? config.hidden.bonus : config.hidden.points;
+    const auto points = table.find(public_result.id);
+    r.max_points = points == table.end() ? 0.0 : points->second;
     double earned = 0;
     const hidden_run* first_short = nullptr;
     for (const hidden_run& run : runs) {

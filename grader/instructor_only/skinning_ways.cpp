@@ -35,8 +35,12 @@ const std::array<move, point_skinning_way_count> point_moves{
     [](const bone_pose& b, const glm::vec3& p) { return b.scale * p + b.translation; },
     [](const bone_pose& b, const glm::vec3& p) { return b.scale * (b.rotation * p + b.translation); },
     [](const bone_pose& b, const glm::vec3& p) { return b.scale * (b.rotation * (p + b.translation)); },
-    [](const bone_pose& b, const glm::vec3& p) { return b.scale * (glm::conjugate(b.rotation) * p) + b.translation; },
-    [](const bone_pose& b, const glm::vec3& p) { return b.scale * (misread(b.rotation) * p) + b.translation; },
+    [](const bone_pose& b, const glm::vec3& p) {
+        return b.scale * (glm::conjugate(b.rotation) * p) + b.translation;
+    },
+    [](const bone_pose& b, const glm::vec3& p) {
+        return b.scale * (misread(b.rotation) * p) + b.translation;
+    },
     [](const bone_pose&, const glm::vec3& p) { return p; },
 };
 

@@ -13,6 +13,8 @@ namespace grader {
 std::string composition_ways_reply(const model& human, const std::string& request);
 // Stage 3: each way of moving the asked vertices by their two bones (stage3_skinning.cpp).
 std::string skinning_ways_reply(const model& human, const std::string& request);
+// Stage 6: each way of dual-quaternion skinning the asked vertices (stage6_dual_quaternions.cpp).
+std::string dq_skinning_ways_reply(const model& human, const std::string& request);
 // Stage 4: the interpolate request's pairs blended every way (stage4_interpolation.cpp).
 std::string blend_ways_reply(const std::string& request);
 // Stage 5: the known easings at the ease request's parameters (checks/timing.cpp).

@@ -5,8 +5,9 @@
 namespace grader {
 
 std::span<const std::span<const translation>> russian_catalog() {
-    static const std::array<std::span<const translation>, 4> parts{
-        russian_static_checks(), russian_animation_checks(), russian_reports(), russian_grading()};
+    static const std::array<std::span<const translation>, 5> parts{
+        russian_static_checks(), russian_animation_checks(), russian_bonus_checks(), russian_reports(),
+        russian_grading()};
     return parts;
 }
 

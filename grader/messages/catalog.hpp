@@ -17,6 +17,7 @@ struct translation {
 
 std::span<const translation> russian_static_checks();    // stages 1 to 3, the comparisons
 std::span<const translation> russian_animation_checks(); // stages 4 and 5, the images, timing
+std::span<const translation> russian_bonus_checks();     // stage 6
 std::span<const translation> russian_reports();          // console, Markdown, HTML, JUnit, class tables
 std::span<const translation> russian_grading();          // building, the sandbox, intake, the command line
 

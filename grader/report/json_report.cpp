@@ -55,6 +55,7 @@ json check_json(const check_result& check) {
     c["details"] = text_list(check.details);
     c["notes"] = text_list(check.notes);
     c["visibility"] = check.hidden ? "hidden" : "public";
+    c["bonus"] = check.bonus;
     // What the HTML report draws: empty where the check measured none of it.
     c["worst"] = json::array();
     for (const worst_case& w : check.worst)
@@ -133,6 +134,7 @@ grade_report from_json(const std::string& text) {
         check.details = c.at("details").get<std::vector<std::string>>();
         check.notes = c.at("notes").get<std::vector<std::string>>();
         check.hidden = c.value("visibility", "public") == "hidden";
+        check.bonus = c.value("bonus", false);
         r.checks.push_back(std::move(check));
     }
     return r;

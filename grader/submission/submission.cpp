@@ -69,6 +69,13 @@ fs::path located(const fs::path& folder, const char* name, const fs::path& repor
         {folder.string(), plural(static_cast<long long>(found.size()), "{0} file|{0} files"), name, list}));
 }
 
+// The same for a file a submission may leave out: empty when there is none anywhere.
+fs::path located_if_any(const fs::path& folder, const char* name, const fs::path& reports) {
+    std::error_code error;
+    if (!fs::is_regular_file(folder / name, error) && candidates(folder, name, reports).empty()) return {};
+    return located(folder, name, reports);
+}
+
 } // namespace
 
 submission find_submission(const fs::path& folder, const fs::path& reports) {
@@ -77,7 +84,11 @@ submission find_submission(const fs::path& folder, const fs::path& reports) {
     if (!fs::is_directory(folder, error))
         throw grader_error(tr("{0}: not a folder (a submission is a folder with {1} and {2})",
                               {folder.string(), stages_file, shader_file}));
-    submission s{folder, located(folder, stages_file, reports), located(folder, shader_file, reports), {}};
+    submission s{folder,
+                 located(folder, stages_file, reports),
+                 located(folder, shader_file, reports),
+                 located_if_any(folder, dq_shader_file, reports),
+                 {}};
     // Listed so that a student sees what the grader did not look at (helpers, a second shader...).
     for (auto it =
              fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, error);
@@ -89,7 +100,7 @@ submission find_submission(const fs::path& folder, const fs::path& reports) {
             continue;
         }
         const fs::path file = fs::absolute(it->path());
-        if (file != s.stages_cpp && file != s.vertex_shader)
+        if (file != s.stages_cpp && file != s.vertex_shader && file != s.dq_shader)
             s.ignored_files.push_back(fs::relative(it->path(), folder, error).generic_string());
     }
     std::sort(s.ignored_files.begin(), s.ignored_files.end());
@@ -97,9 +108,12 @@ submission find_submission(const fs::path& folder, const fs::path& reports) {
 }
 
 submission working_tree_submission(const fs::path& source_dir) {
+    std::error_code error;
+    const fs::path dq = source_dir / "shaders" / dq_shader_file;
     return {source_dir,
             required(source_dir / "student", stages_file),
             required(source_dir / "shaders", shader_file),
+            fs::is_regular_file(dq, error) ? fs::absolute(dq) : fs::path(),
             {}};
 }
 

@@ -46,8 +46,10 @@ constexpr int all_passed = 0, some_failed = 1, bad_usage = 2, cannot_run = 3;
 const char* usage = R"usage(usage: grade [FOLDER] [options]
        grade --class DIR [options]
 
-Grades the two files a student edits: FOLDER/stages.cpp and FOLDER/skinning.vert.
-Without FOLDER: the working tree (student/stages.cpp and shaders/skinning.vert).
+Grades the two files a student edits: FOLDER/stages.cpp and FOLDER/skinning.vert, and
+FOLDER/skinning_dq.vert for the bonus stage 6 where the config grades it
+(--config grader/config/stage6.json).
+Without FOLDER: the working tree (student/stages.cpp and shaders/skinning*.vert).
 With --class: DIR holds one submission per student, each a folder or a .zip/.tar.gz (the
 two files anywhere inside), or DIR is Moodle's or Canvas's download of all submissions (the
 folder, or its .zip). Each student gets their reports in OUT/<student>/; OUT/class.csv,

@@ -78,6 +78,10 @@ figure(normals_wrong PROGRAM skinning_reference FILES t_1.000.png DEPENDS ${norm
   ARGS --render 1 --size 480x960 --shader ${normals_shader} --out ${figures}/normals_wrong)
 figure(rest PROGRAM slide_figures FILES rest_pose.png
   ARGS rest-pose ${figures}/rest/rest_pose.png 400x560)
+# Stage 6: a tube twisted at its joint, linear blend and dual quaternions side by side.
+figure(candy_wrapper PROGRAM slide_figures FILES candy_wrapper.png
+  DEPENDS ${PROJECT_SOURCE_DIR}/reference/skinning_dq.vert
+  ARGS candy-wrapper ${figures}/candy_wrapper/candy_wrapper.png 960x320)
 figure(ease PROGRAM slide_figures FILES ease.dat
   ARGS ease ${figures}/ease/ease.dat)
 

@@ -55,7 +55,9 @@ skinning_test(test_bone_pose LIBS skinning_core)
 skinning_test(test_reference_stages LIBS reference_stages skinning_gl)
 skinning_test(test_reference_skinning LIBS reference_stages skinning_gl)
 set(program_paths REFERENCE_PROGRAM="$<TARGET_FILE:skinning_reference>" STUDENT_PROGRAM="$<TARGET_FILE:skinning_student>")
-skinning_test(test_headless_render LIBS skinning_gl DEFINITIONS ${program_paths})
+skinning_test(test_headless_render LIBS skinning_gl
+  DEFINITIONS ${program_paths} SLIDE_FIGURES_PROGRAM="$<TARGET_FILE:slide_figures>")
+add_dependencies(test_headless_render slide_figures) # a tool the default build leaves out
 skinning_test(test_window LIBS skinning_gl DEFINITIONS ${program_paths})
 # The student kit (scripts/make-kit.sh) exported from this build, checked for the solution, unpacked
 # and built from scratch; then every command of its README and of the handout, student/README.md

@@ -1,5 +1,6 @@
 // Headless rendering of the committed model through OSMesa, by the real programs: the images show
-// a figure inside the frame, the same moment gives the same bytes, different moments differ.
+// a figure inside the frame, the same moment gives the same bytes, different moments differ; stage
+// 6's dual quaternions on --skinning dq, and the slides' picture of what they fix.
 
 #include "gl/image_file.hpp"
 #include "support/image_checks.hpp"
@@ -7,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -155,6 +158,57 @@ INSTANTIATE_TEST_SUITE_P(Flags, WrongUse,
                                          bad_command{"--render 1 --size 0x64", "from 16 to 8192"},
                                          bad_command{"--pose -1", "from 0 to 1000"},
                                          bad_command{"--render 1 --frames 3", "are for the window"}));
+
+// The reference's two skinnings of the same moment: the same figure, moved otherwise only where two
+// bones blend (a share of the pixels, not the whole picture); --skinning takes lbs or dq only.
+TEST_F(HeadlessRender, DualQuaternionsDrawTheSameFigureOtherwiseWhereBonesBlend) {
+    render(REFERENCE_PROGRAM, "2.5", dir / "lbs");
+    render(REFERENCE_PROGRAM, "2.5", dir / "dq", "--skinning dq");
+    const fw::image lbs = fw::read_image(dir / "lbs/t_2.500.png"),
+                    dq = fw::read_image(dir / "dq/t_2.500.png");
+    ASSERT_EQ(lbs.rgba.size(), dq.rgba.size());
+    long differing = 0;
+    for (std::size_t i = 0; i < lbs.rgba.size(); i += 4)
+        differing += lbs.rgba[i] != dq.rgba[i] || lbs.rgba[i + 1] != dq.rgba[i + 1] ||
+                     lbs.rgba[i + 2] != dq.rgba[i + 2];
+    const long figure = test_support::figure_coverage(lbs).pixels;
+    EXPECT_GT(differing, 0);
+    EXPECT_LT(differing, figure / 2) << "dual quaternions move the figure as a whole: not the same pose";
+    const auto wrong = run_program(quoted(REFERENCE_PROGRAM) + " --skinning quaternions --render 0");
+    EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
+    EXPECT_NE(wrong.output.find("'quaternions' is neither lbs"), std::string::npos) << wrong.output;
+}
+
+// The column of `img` (x from `from` to `to`) with the fewest figure pixels, and that count.
+int thinnest_column(const fw::image& img, int from, int to) {
+    int thinnest = img.height;
+    const std::uint8_t* bg = img.rgba.data();
+    for (int x = from; x < to; ++x) {
+        int count = 0;
+        for (int y = 0; y < img.height; ++y) {
+            const std::uint8_t* p = img.rgba.data() + (static_cast<std::size_t>(y) * img.width + x) * 4;
+            count += std::abs(p[0] - bg[0]) > 8 || std::abs(p[1] - bg[1]) > 8 || std::abs(p[2] - bg[2]) > 8;
+        }
+        thinnest = std::min(thinnest, count);
+    }
+    return thinnest;
+}
+
+// Stage 6's slide: the twisted tube collapses at its joint under the linear blend (left half) and
+// keeps its thickness under dual quaternions (right half).
+TEST_F(HeadlessRender, TheCandyWrapperFigureCollapsesOnlyUnderTheLinearBlend) {
+    fs::create_directories(dir);
+    const fs::path file = dir / "candy_wrapper.png";
+    const auto r =
+        run_program(quoted(SLIDE_FIGURES_PROGRAM) + " candy-wrapper " + quoted(file.string()) + " 960x320");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const fw::image img = fw::read_image(file);
+    ASSERT_EQ(img.width, 960);
+    // The joint is in the middle of each half (the camera looks at it): the thinnest column near it.
+    const int lbs = thinnest_column(img, 240 - 30, 240 + 30), dq = thinnest_column(img, 720 - 30, 720 + 30);
+    EXPECT_GT(dq, 20) << "the dual-quaternion tube is drawn";
+    EXPECT_LT(lbs * 3, dq) << "the linear blend's neck, " << lbs << " pixels, against " << dq;
+}
 
 TEST(BadFiles, MissingShaderIsNamedAndExitsWithOne) {
     const auto r =

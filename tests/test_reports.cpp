@@ -209,8 +209,9 @@ TEST(JsonReport, ParsesBackWithTheDocumentedFieldsInOrder) {
     for (const auto& [key, value] : c.items()) check_keys.push_back(key);
     EXPECT_THAT(check_keys,
                 ElementsAre("id", "title", "points", "max_points", "verdict", "error_cause", "diagnosis",
-                            "details", "notes", "visibility", "worst", "frames", "strip", "curve"));
+                            "details", "notes", "visibility", "bonus", "worst", "frames", "strip", "curve"));
     EXPECT_EQ(c["visibility"], "public");
+    EXPECT_EQ(c["bonus"], false);
     EXPECT_EQ(c["id"], "stage2");
     EXPECT_EQ(c["title"], "Stage 2. Uniforms");
     EXPECT_TRUE(c["points"].is_number_float());

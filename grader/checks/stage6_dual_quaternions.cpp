@@ -35,7 +35,7 @@ std::string no_shortest_path() {
 std::string not_normalised() {
     return tr("the blend is not normalised: divide both parts by the length of the blended real part");
 }
-std::string linear_blend() {
+std::string linear_blend_words() {
     return tr("this is linear blend skinning (stage 3's way), not dual quaternions: blend the bones' dual "
               "quaternions, then move the vertex by the blend");
 }
@@ -81,7 +81,7 @@ const std::array<words, dq_point_way_count> point_ways{
             "the scale is applied after the rotation and translation: scale the position first, then move "
             "it by the dual quaternion");
     },
-    linear_blend,
+    linear_blend_words,
 };
 
 const std::array<words, dq_normal_way_count> normal_ways{
@@ -94,7 +94,7 @@ const std::array<words, dq_normal_way_count> normal_ways{
     [] {
         return tr("normals not skinned: they stay as in the rest pose; rotate them by the blend's real part");
     },
-    linear_blend,
+    linear_blend_words,
 };
 
 // The vertices graded: those between two bones, where dual quaternions differ from the linear

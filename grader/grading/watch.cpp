@@ -55,7 +55,10 @@ std::string clock_time() {
 }
 
 std::string fingerprint_of(const submission& work) {
-    return fingerprint().add_file(work.stages_cpp).add_file(work.vertex_shader).hex();
+    fingerprint f;
+    f.add_file(work.stages_cpp).add_file(work.vertex_shader);
+    if (!work.dq_shader.empty()) f.add_file(work.dq_shader);
+    return f.hex();
 }
 
 // The folders to watch and the names in them that count.
@@ -79,6 +82,7 @@ void watch_folders(watched& w, const submission& work) {
             throw grader_error(
                 tr("--watch: cannot watch {0}: {1}", {file.parent_path().string(), std::strerror(errno)}));
     }
+    w.names.insert(dq_shader_file); // stage 6's, beside skinning.vert, whether it is there yet or not
 }
 
 // Reads the events there are; true when one of them names a watched file.

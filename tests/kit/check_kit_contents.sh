@@ -93,12 +93,12 @@ while IFS= read -r hit; do
   violation "${hit#./}: names the reference's build (reference_stages)"
 done < <(grep -rna -o 'reference_stages[A-Za-z0-9_]*' . || true)
 
-# By content: no run of 3 consecutive non-trivial lines of the reference's two files in any text
+# By content: no run of 3 consecutive non-trivial lines of the reference's three files in any text
 # file of the kit. Lines are compared without any whitespace (reformatting does not hide a copy);
 # blank lines, lines of punctuation only, comment-only lines and #include lines are skipped, on both
 # sides, and so are trailing // comments. The skeleton shares some runs with the reference on
 # purpose (the shader's uniforms and rotate(), the functions' signatures): runs that the project's
-# own student/stages.cpp or shaders/skinning.vert also hold are handed out anyway and do not count.
+# own student/stages.cpp or shaders/skinning*.vert also hold are handed out anyway and do not count.
 # They are taken from SOURCE_DIR, not from the kit, so that a kit cannot excuse its own copy; a
 # solution committed into the skeleton itself is the kit test's to catch (it grades the skeleton).
 normalise='
@@ -124,14 +124,16 @@ trap 'rm -rf "$scratch"' EXIT
 # given too.
 mapfile -t shipped < <(find "$source_dir/grader" \( -path "$source_dir/grader/instructor_only" -prune \) -o \
   -type f \( -name '*.cpp' -o -name '*.hpp' \) -print)
-runs "$source_dir/student/stages.cpp" "$source_dir/shaders/skinning.vert" "${shipped[@]}" | cut -f1 |
+runs "$source_dir/student/stages.cpp" "$source_dir/shaders/skinning.vert" "$source_dir/shaders/skinning_dq.vert" \
+  "${shipped[@]}" | cut -f1 |
   sort -u >"$scratch/given"
-runs "$source_dir/reference/stages.cpp" "$source_dir/reference/skinning.vert" "${instructor_files[@]}" |
+runs "$source_dir/reference/stages.cpp" "$source_dir/reference/skinning.vert" "$source_dir/reference/skinning_dq.vert" \
+  "${instructor_files[@]}" |
   cut -f1 | sort -u | comm -23 - "$scratch/given" >"$scratch/secret"
 while IFS= read -r -d '' path; do
   grep -Iq . "$path" || continue # binary (PNG, the model's .bin files) or empty
   while IFS=$'\t' read -r line; do
-    violation "${path#./}:$line: 3 lines of reference/stages.cpp, reference/skinning.vert or grader/instructor_only/"
+    violation "${path#./}:$line: 3 lines of reference/stages.cpp, skinning.vert, skinning_dq.vert or grader/instructor_only/"
   done < <(runs "$path" | awk -F'\t' 'FILENAME != "-" { secret[$0]; next } $1 in secret { print $2 }' "$scratch/secret" -)
 done < <(find . -type f -print0)
 

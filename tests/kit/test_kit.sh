@@ -42,7 +42,8 @@ archive=$out/skinning-kit.tar.gz
 echo "== contents"
 bash "$check" "$kit" "$source_dir"
 for path in README.md CMakeLists.txt CMakePresets.json .clang-format .gitignore scripts/install-deps.sh \
-  student/stages.cpp student/README.md student/README.ru.md shaders/skinning.vert framework/stages.hpp \
+  student/stages.cpp student/README.md student/README.ru.md shaders/skinning.vert shaders/skinning_dq.vert \
+  grader/config/stage6.json framework/stages.hpp \
   framework/app/main.cpp assets/FORMAT.md assets/human/mesh.bin grader/main.cpp grader/config/default.json \
   grader/golden/public.golden reference-renders/t_0.500.png reference-renders/poses/pose_5.png \
   scripts/ci-grade.sh .github/workflows/grade.yml .gitlab-ci.yml ci/README.md ci/gradescope/setup.sh \
@@ -81,6 +82,10 @@ expect_violation "3 lines of reference/stages.cpp" "^check_kit_contents: student
 cp -a "$kit" "$contaminated"
 grep -A3 'vec3 skinned_position' "$source_dir/reference/skinning.vert" >"$contaminated/shaders/solution.glsl"
 expect_violation "3 lines of reference/skinning.vert" "^check_kit_contents: shaders/solution.glsl:1: 3 lines of"
+# Stage 6's answer pasted into its skeleton.
+cp -a "$kit" "$contaminated"
+grep -A3 'vec3 skinned_position' "$source_dir/reference/skinning_dq.vert" >>"$contaminated/shaders/skinning_dq.vert"
+expect_violation "3 lines of reference/skinning_dq.vert" "^check_kit_contents: shaders/skinning_dq.vert:[0-9]*: 3 lines of"
 # The mistake models' code (grader/instructor_only/): the folder itself, a file of it moved into the
 # kit's grader, and one of its functions defined elsewhere under its own name.
 cp -a "$kit" "$contaminated"
@@ -125,9 +130,11 @@ bash "$source_dir/tests/handout_commands.sh" "$student_kit" "$unpacked/logs"
 
 # shellcheck source=tests/kit/unexpected_checks.sh
 source "$source_dir/tests/kit/unexpected_checks.sh"
-grade() { # OUT EXPECTED_STATUS EXPECTED
-  local status=0
-  (cd "$student_kit" && build/default/grader/grade --no-colour --out "$1") >"$1.log" 2>&1 || status=$?
+grade() { # OUT EXPECTED_STATUS EXPECTED [OPTIONS...]
+  local status=0 out=$1 expected_status=$2 expected=$3
+  shift 3
+  (cd "$student_kit" && build/default/grader/grade --no-colour --out "$out" "$@") >"$out.log" 2>&1 || status=$?
+  set -- "$out" "$expected_status" "$expected"
   if [ "$status" -ne "$2" ] || [ ! -f "$1/report.json" ]; then
     cat "$1.log"
     fail "grade --out $1 exited with $status, not $2"
@@ -138,10 +145,18 @@ grade() { # OUT EXPECTED_STATUS EXPECTED
 }
 echo "== grade the untouched skeleton: 0 points and \"not implemented yet\" on every check"
 grade "$unpacked/grade-skeleton" 1 skeleton
+echo "== the same with stage 6 (bonus) graded: not implemented yet either"
+grade "$unpacked/grade-skeleton-stage6" 1 skeleton --config grader/config/stage6.json
+grep -q '"id": "stage6"' "$unpacked/grade-skeleton-stage6/report.json" || fail "stage 6 not graded with grader/config/stage6.json"
 echo "== grade the reference's two files copied into the kit: full marks"
 cp "$source_dir/reference/stages.cpp" "$student_kit/student/stages.cpp"
 cp "$source_dir/reference/skinning.vert" "$student_kit/shaders/skinning.vert"
 grade "$unpacked/grade-reference" 0 full
+echo "== and the reference's skinning_dq.vert, with stage 6 graded: full marks, 110 of 100"
+cp "$source_dir/reference/skinning_dq.vert" "$student_kit/shaders/skinning_dq.vert"
+grade "$unpacked/grade-reference-stage6" 0 full --config grader/config/stage6.json
+grep -q '"points": 110' "$unpacked/grade-reference-stage6/report.json" || fail "the reference with stage 6: not 110 points"
+cp "$kit/shaders/skinning_dq.vert" "$student_kit/shaders/skinning_dq.vert"
 
 echo "== the CI templates, on the reference's stages.cpp with the skeleton's shader (some points)"
 cp "$kit/shaders/skinning.vert" "$student_kit/shaders/skinning.vert"

@@ -21,14 +21,20 @@ using test_support::read_file;
 
 const fs::path source_dir = SKINNING_SOURCE_DIR;
 
-// The two files in a folder of their own, graded; the folder goes with the grading.
-grader::grade_report grade_files(const std::string& stages, const std::string& shader) {
+// The two files in a folder of their own, graded; the folder goes with the grading. With a
+// skinning_dq.vert, stage 6 (the bonus) is graded too.
+grader::grade_report grade_files(const std::string& stages, const std::string& shader,
+                                 const std::string& dq_shader = "") {
     const test_support::temp_folder dir("skinning-in-process");
     const fs::path folder = dir.path / "submission", out = dir.path / "out";
     fs::create_directories(folder);
     std::ofstream(folder / "stages.cpp", std::ios::binary) << stages;
     std::ofstream(folder / "skinning.vert", std::ios::binary) << shader;
     grader::grade_request request;
+    if (!dq_shader.empty()) {
+        std::ofstream(folder / "skinning_dq.vert", std::ios::binary) << dq_shader;
+        request.config.bonus["stage6"] = 10;
+    }
     request.recipe = grader::load_recipe(GRADER_RECIPE);
     request.model_dir = source_dir / "assets/human";
     request.model = grader::check_model(request.model_dir, "assets/human");
@@ -46,8 +52,11 @@ const grader::check_result& check(const grader::grade_report& report, const std:
 
 TEST(InProcessGrading, TheReferencePassesEveryCheck) {
     const grader::grade_report report = grade_files(read_file(source_dir / "reference/stages.cpp"),
-                                                    read_file(source_dir / "reference/skinning.vert"));
-    ASSERT_FALSE(report.checks.empty());
+                                                    read_file(source_dir / "reference/skinning.vert"),
+                                                    read_file(source_dir / "reference/skinning_dq.vert"));
+    ASSERT_EQ(report.checks.size(), 7u);
+    EXPECT_EQ(report.points(), 110);
+    EXPECT_EQ(report.max_points(), 100);
     for (const grader::check_result& c : report.checks)
         EXPECT_EQ(c.outcome, grader::verdict::pass) << c.id << ": " << c.diagnosis;
 }
@@ -96,6 +105,25 @@ TEST_P(InProcessMistake, FailsItsStageWithItsDiagnosis) {
             EXPECT_EQ(check(report, other).outcome, grader::verdict::pass) << other;
         }
     }
+}
+
+// Stage 6's mistake search (the mistake models of dual quaternions) on its first mutant.
+TEST(InProcessGrading, AStage6MistakeIsNamed) {
+    const json cases = json::parse(read_file(source_dir / "tests/submissions/stage6/cases.json"));
+    const json& c = cases["mutants"][0];
+    std::string dq = read_file(source_dir / "reference/skinning_dq.vert");
+    for (const json& edit : c["edits"]) {
+        const auto at = dq.find(edit["from"].get<std::string>());
+        ASSERT_NE(at, std::string::npos) << edit["from"];
+        dq.replace(at, edit["from"].get<std::string>().size(), edit["to"].get<std::string>());
+    }
+    const grader::grade_report report = grade_files(read_file(source_dir / "reference/stages.cpp"),
+                                                    read_file(source_dir / "reference/skinning.vert"), dq);
+    const grader::check_result& stage6 = check(report, "stage6");
+    EXPECT_EQ(stage6.outcome, grader::verdict::fail);
+    EXPECT_NE(stage6.diagnosis.find(c["diagnosis"].get<std::string>()), std::string::npos)
+        << stage6.diagnosis;
+    EXPECT_TRUE(report.all_passed()) << "a bonus stage fails nobody";
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, InProcessMistake, testing::ValuesIn(one_mistake_per_stage()),

@@ -44,4 +44,25 @@ captured read_frames(const std::string& payload, std::size_t sets, std::size_t v
     return result;
 }
 
+std::optional<captured> capture_student_shader(const task_source& shader, const std::string& request,
+                                               std::size_t sets, std::size_t vertices, check_result& result) {
+    const task_reply reply = shader.run(task::skinning, request);
+    if (!reply.ok) {
+        if (reply.status == reply_status::shader_error) {
+            result.outcome = verdict::fail;
+            result.diagnosis = tr("the shader does not compile or link");
+            result.details = log_lines(reply.problem, 8);
+        } else {
+            errored(result, reply);
+        }
+        return std::nullopt;
+    }
+    try {
+        return read_frames(reply.payload, sets, vertices);
+    } catch (const wire_error& e) {
+        errored(result, reply, tr("sent a malformed reply: {0}", {e.what()}));
+        return std::nullopt;
+    }
+}
+
 } // namespace grader

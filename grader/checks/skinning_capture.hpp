@@ -2,12 +2,14 @@
 // What stages 3 and 6 share: a skinning shader run on the model's vertices with the grader's own
 // bone uniforms and matrices (the runner's skinning task), its request and its captured reply.
 
+#include "checks/context.hpp"
 #include "math/bone_pose.hpp"
 #include "model/byte_writer.hpp"
 
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,5 +46,11 @@ struct captured {
 
 // The skinning task's reply; throws wire_error when it does not hold `sets` frames of `vertices`.
 captured read_frames(const std::string& payload, std::size_t sets, std::size_t vertices);
+
+// The student's shader (`shader`, a runner of it alone) on the skinning request: its frames, or
+// nothing, with `result` made the check's outcome: failed for a shader that does not compile or
+// link (with the driver's messages), as errored() says for a crash, a limit or a malformed reply.
+std::optional<captured> capture_student_shader(const task_source& shader, const std::string& request,
+                                               std::size_t sets, std::size_t vertices, check_result& result);
 
 } // namespace grader

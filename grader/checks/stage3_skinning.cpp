@@ -642,24 +642,11 @@ check_result check_stage3(const grading_context& context,
     const std::vector<search_vertex> searched = bone_moves_of(context, matrices, reference_globals, graded);
     const search_inputs search{vertices, graded, searched, reference_globals, matrices};
 
-    const task_reply reply = context.student_shader.run(task::skinning, request);
-    if (!reply.ok) {
-        if (reply.status == reply_status::shader_error) {
-            result.outcome = verdict::fail;
-            result.diagnosis = tr("the shader does not compile or link");
-            result.details = log_lines(reply.problem, 8);
-            return result;
-        }
-        return errored(result, reply);
-    }
-    std::vector<frame> got;
-    bool drawn_written = true;
-    try {
-        captured c = read_frames(reply.payload, reference_globals.size(), graded.size());
-        got = std::move(c.frames), drawn_written = c.drawn;
-    } catch (const wire_error& e) {
-        return errored(result, reply, tr("sent a malformed reply: {0}", {e.what()}));
-    }
+    const std::optional<captured> student = capture_student_shader(
+        context.student_shader, request, reference_globals.size(), graded.size(), result);
+    if (!student) return result;
+    const std::vector<frame>& got = student->frames;
+    const bool drawn_written = student->drawn;
 
     const float tol[2] = {context.config.tolerance.vertex_position, context.config.tolerance.vertex_normal};
     // The first wrong vertex and its frame, for each output.

@@ -218,22 +218,10 @@ check_result check_stage6(const grading_context& context,
     if (!context.student_dq_shader)
         return failed(result, verdict::not_implemented,
                       tr("not handed in: the submission has no {0}", {dq_shader_file}), {});
-    const task_reply reply = context.student_dq_shader->run(task::skinning, request);
-    if (!reply.ok) {
-        if (reply.status == reply_status::shader_error) {
-            result.outcome = verdict::fail;
-            result.diagnosis = tr("the shader does not compile or link");
-            result.details = log_lines(reply.problem, 8);
-            return result;
-        }
-        return errored(result, reply);
-    }
-    captured got;
-    try {
-        got = read_frames(reply.payload, sets.size(), graded.size());
-    } catch (const wire_error& e) {
-        return errored(result, reply, tr("sent a malformed reply: {0}", {e.what()}));
-    }
+    const std::optional<captured> student =
+        capture_student_shader(*context.student_dq_shader, request, sets.size(), graded.size(), result);
+    if (!student) return result;
+    const captured& got = *student;
 
     const float tol[outputs] = {context.config.tolerance.vertex_position,
                                 context.config.tolerance.vertex_position,

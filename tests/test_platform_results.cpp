@@ -97,6 +97,20 @@ TEST(Gradescope, AFailureIsAZeroWithTheReason) {
     EXPECT_TRUE(j["tests"].empty());
 }
 
+// A bonus stage's points show in the message and its test, never in a score above 1.
+TEST(PrairieLearn, ABonusAboveTheMaximumKeepsTheScoreAtOne) {
+    scratch_folder dir;
+    grade_report r;
+    r.checks.push_back({"stage1", "Stage 1. Static pose", 100, 100, verdict::pass, "", {}});
+    check_result bonus{"stage6", "Stage 6 (bonus). Dual quaternions", 10, 10, verdict::pass, "", {}};
+    bonus.bonus = true;
+    r.checks.push_back(bonus);
+    const json j = json::parse(grader::prairielearn_results(r, dir.path));
+    EXPECT_EQ(j["score"], 1);
+    EXPECT_EQ(j["tests"][1]["points"], 10);
+    EXPECT_NE(j["message"].get<std::string>().find("110 of 100 points"), std::string::npos) << j.dump(1);
+}
+
 TEST(PrairieLearn, AFractionTheTestsAndThePicturesAsDataUrls) {
     scratch_folder dir;
     grade_report r = sample();

@@ -87,6 +87,12 @@ void grade_the_class(const std::string& name, const std::string& options, const 
                                              quoted((dir.path / "out").string()));
     // Every student passes the five stages: a bonus stage's failure fails nobody.
     ASSERT_EQ(r.exit_code, 0) << r.output;
+    // The class table has a column for the bonus stage, the reference's way 10 points in it.
+    const std::string csv = read_file(dir.path / "out/class.csv");
+    EXPECT_NE(csv.find(",stage1,stage2,stage3,stage4,stage5,images,stage6,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\"as_matrix\",\"as_matrix\",\"\",,110,100,20,15,25,20,10,10,10,passed,"),
+              std::string::npos)
+        << csv;
     for (const char* kind : {"mutants", "correct"})
         for (const json& c : cases()[kind]) {
             const std::string student = c["name"];

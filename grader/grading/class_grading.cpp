@@ -217,7 +217,8 @@ bool grade_class(const grade_request& request, const class_listing& listing,
             throw grader_error(problem);
     for (const std::string& name : listing.ignored) progress << tr("Not graded: {0}", {name}) << "\n";
     std::vector<std::string> ids{"stage1", "stage2", "stage3", "stage4", "stage5", "images"};
-    if (request.config.hidden.enabled && !request.golden) // then a column per hidden check too
+    if (request.config.graded("stage6")) ids.push_back("stage6"); // the bonus: a column where it is graded
+    if (request.config.hidden.enabled && !request.golden)         // then a column per hidden check too
         for (std::size_t i = 0, n = ids.size(); i < n; ++i) ids.push_back(ids[i] + ".hidden");
     std::vector<fs::path> folders;
     std::vector<grade_report> reports =

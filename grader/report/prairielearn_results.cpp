@@ -6,6 +6,7 @@
 #include "report/display_text.hpp"
 #include "report/json_output.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -62,7 +63,9 @@ std::string prairielearn_results(const grade_report& report, const std::filesyst
     json j;
     j["gradable"] = true;
     const double max = report.max_points();
-    j["score"] = max > 0 ? json_points(report.points() / max) : json(0);
+    // PrairieLearn takes a score from 0 to 1: a bonus stage's points above the maximum are in the
+    // message and the tests, not in the score.
+    j["score"] = max > 0 ? json_points(std::min(1.0, report.points() / max)) : json(0);
     std::string message =
         tr("{0} of {1} points", {display::format_points(report.points()), display::format_points(max)});
     j["tests"] = json::array();

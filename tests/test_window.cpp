@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::quoted;
 
-void expect_window_shows_figure(const std::string& program, const std::string& name) {
+void expect_window_shows_figure(const std::string& program, const std::string& name,
+                                const std::string& options = "") {
     const fs::path shot =
         fs::temp_directory_path() / (name + "-window-" + std::to_string(::getpid()) + ".png");
     // -a picks a free display number, so tests running side by side do not collide.
@@ -23,7 +24,7 @@ void expect_window_shows_figure(const std::string& program, const std::string& n
     // looks, so its leaks cannot be told from ours; the headless tests keep the leak check.
     const auto r = test_support::run_program(
         "ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0\" xvfb-run -a -s '-screen 0 1280x1024x24' " +
-        quoted(program) + " --frames 20 --skeleton --screenshot " + quoted(shot.string()));
+        quoted(program) + " --frames 20 --skeleton " + options + " --screenshot " + quoted(shot.string()));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("rendered 20 frames"), std::string::npos) << r.output;
     const fw::image img = fw::read_image(shot);
@@ -35,6 +36,11 @@ void expect_window_shows_figure(const std::string& program, const std::string& n
 
 TEST(Window, ReferenceOpensDrawsAndExits) {
     expect_window_shows_figure(REFERENCE_PROGRAM, "reference");
+}
+
+// Stage 6's skinning from the start (the D key switches to it while the window runs).
+TEST(Window, ReferenceDrawsWithDualQuaternions) {
+    expect_window_shows_figure(REFERENCE_PROGRAM, "reference-dq", "--skinning dq");
 }
 
 TEST(Window, StudentSkeletonOpensDrawsAndExits) {

@@ -147,8 +147,8 @@ endif()
 # Tests, in the plain build only (SKINNING_BUILD_SLIDES): slides_build builds the target, then each
 # PDF is checked for its page count, its figures and overfull boxes (check_pdf.sh). Change the counts
 # here when a frame, an overlay step or a figure is added.
-set(slides_pages 94)
-set(slides_images 26)
+set(slides_pages 100)
+set(slides_images 27)
 if(SKINNING_BUILD_TESTS)
   if(slides_found)
     add_test(NAME slides_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target slides)

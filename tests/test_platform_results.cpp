@@ -219,10 +219,13 @@ void expect_log_agrees_with_notice(const grade_report& report) {
     EXPECT_EQ(said.table_max, said.notice_max);
     EXPECT_NEAR(said.notice, report.points(), 0.006);
     // Bit for bit the maximum of one runner a check (the maxima to two decimals), for every student.
-    double whole = 0;
-    for (const check_result& c : report.checks) whole += std::round(c.max_points * 100) / 100;
+    double whole = 0; // a bonus stage's runner is worth what it earned
+    for (const check_result& c : report.checks)
+        whole += std::round((c.bonus ? c.points : c.max_points) * 100) / 100;
     EXPECT_EQ(said.notice_max, whole);
-    EXPECT_NEAR(said.notice_max, report.max_points(), 0.006);
+    double bonus = 0;
+    for (const check_result& c : report.checks) bonus += c.bonus ? c.points : 0;
+    EXPECT_NEAR(said.notice_max, report.max_points() + bonus, 0.006);
 }
 
 grade_report all_passed() {
@@ -332,6 +335,28 @@ TEST(Classroom, TheReportersLogSaysThePointsClassroomRecords) {
     expect_log_agrees_with_notice(zero);
     for (check_result& c : zero.checks) c.max_points = 0;
     expect_log_agrees_with_notice(zero);
+}
+
+// Stage 6, a bonus: Classroom records 100 + what it earned of 100 + what it earned, never a maximum
+// that a student without the bonus misses, and its failure does not fail the job.
+TEST(Classroom, ABonusStageAddsItsPointsAndFailsNobody) {
+    for (const double earned : {10.0, 6.0, 0.0}) {
+        grade_report r = all_passed();
+        check_result bonus{"stage6", "Stage 6 (bonus). Dual quaternions",          earned,
+                           10,       earned == 10 ? verdict::pass : verdict::fail, "",
+                           {}};
+        bonus.bonus = true;
+        r.checks.push_back(bonus);
+        expect_log_agrees_with_notice(r);
+        const auto runners = classroom_runners(grader::classroom_results(r));
+        ASSERT_EQ(runners.size(), 7u);
+        EXPECT_EQ(runners.back().second["status"], "pass") << runners.back().second;
+        EXPECT_EQ(runners.back().second["tests"][0]["status"], earned > 0 ? "pass" : "fail")
+            << runners.back().second;
+        const reporter_totals said = reporter_would_say(runners);
+        EXPECT_EQ(said.notice, 100 + earned);
+        EXPECT_EQ(said.notice_max, 100 + earned);
+    }
 }
 
 // Every split of a check's points (in hundredths) beside an inexact split of another: the maximum

@@ -110,6 +110,7 @@ std::vector<std::uint32_t> graded_vertices(const std::vector<vertex>& vertices, 
             (v.bone_id[0] != v.bone_id[1] && std::min(v.bone_weight[0], v.bone_weight[1]) >= least_weight))
             between.push_back(static_cast<std::uint32_t>(i));
     }
+    if (between.empty()) return graded_vertices(vertices, true); // a rig without blended vertices
     if (every_vertex || between.size() <= public_vertex_count) return between;
     std::vector<std::uint32_t> spread;
     for (std::size_t k = 0; k < public_vertex_count; ++k)

@@ -94,20 +94,28 @@ void keep_the_maximum(std::vector<check_points>& checks) {
 
 std::string classroom_results(const grade_report& report) {
     std::vector<check_points> points;
-    for (const check_result& c : report.checks) points.push_back(points_of(c));
+    for (const check_result& c : report.checks) {
+        check_points p = points_of(c);
+        // Classroom's maximum is its runners' max_score summed (those of 0 left out): a bonus
+        // stage's runner is worth what it earned, so that the bonus adds to the points and never
+        // to what a student without it could have had.
+        if (c.bonus) p.max = p.earned, p.lost = 0, p.split = false;
+        points.push_back(p);
+    }
     keep_the_maximum(points);
     std::string text;
     std::set<std::string> taken;
     for (std::size_t i = 0; i < report.checks.size(); ++i) {
         const check_result& c = report.checks[i];
         const check_points& p = points[i];
-        const char* verdict_status = status(c.outcome);
+        // A failed bonus stage fails nobody's job: the reporter fails it for a runner's "fail".
+        const char* verdict_status = c.bonus && c.outcome != verdict::error ? "pass" : status(c.outcome);
         const std::string message = check_summary(c);
         if (!p.split) {
             // All the points or none (a check worth 0 passes as its verdict says).
             const bool scores = p.max > 0 ? p.earned >= p.max : c.outcome == verdict::pass;
             text += runner_line(runner_id(c.id, "", taken), verdict_status, json_points(p.max), c.title,
-                                scores ? "pass" : verdict_status, message);
+                                scores ? "pass" : status(c.outcome), message);
             continue;
         }
         const double lost_points = points_of(c).lost; // in hundredths, for people

@@ -1,7 +1,8 @@
 // Stage 6 (bonus), dual-quaternion skinning, graded by the real `grade` program on a class of
-// submissions (tests/submissions/stage6/cases.json): every mistake named, in English and in Russian,
-// on both models and in public mode (the student kit's golden data); every correct way of writing it
-// full marks; the other stages untouched by it; off unless the config gives it points.
+// submissions (tests/submissions/stage6/cases.json): every mistake named and every correct way of
+// writing it given full marks, in English on the course's model in public mode (the student kit's
+// golden data) and in Russian on the second model against the reference; the other stages untouched
+// by it; off unless the config gives it points.
 
 #include "support/files.hpp"
 #include "support/run_program.hpp"
@@ -75,14 +76,22 @@ const json& check(const json& report, const std::string& id) {
 }
 
 // Grades every case as one class with `options` and checks each report: stage 6's verdict, points
-// and diagnosis (`diagnosis_key`: in the report's language), every other stage passed.
-void grade_the_class(const std::string& name, const std::string& options, const std::string& diagnosis_key) {
+// and diagnosis (`diagnosis_key`: in the report's language), every other stage passed. `config`:
+// grader settings besides stage 6's points, or null.
+void grade_the_class(const std::string& name, const std::string& options, const std::string& diagnosis_key,
+                     const json& config = nullptr) {
     const temp_folder dir(name);
+    fs::path config_file = stage6_config;
+    if (!config.is_null()) {
+        json settings = config;
+        settings["bonus"]["stage6"] = 10;
+        std::ofstream(config_file = dir.path / "config.json") << settings.dump();
+    }
     for (const char* kind : {"mutants", "correct"})
         for (const json& c : cases()[kind])
             make_submission(c, dir.path / "class" / c["name"].get<std::string>());
     const auto r = test_support::run_program(quoted(GRADE_PROGRAM) + " --no-hidden --no-html --config " +
-                                             quoted(stage6_config.string()) + " " + options + " --class " +
+                                             quoted(config_file.string()) + " " + options + " --class " +
                                              quoted((dir.path / "class").string()) + " --out " +
                                              quoted((dir.path / "out").string()));
     // Every student passes the five stages: a bonus stage's failure fails nobody.
@@ -125,19 +134,18 @@ void grade_the_class(const std::string& name, const std::string& options, const 
         }
 }
 
-TEST(Stage6, EachMistakeIsNamedAndEachCorrectWayGetsFullMarks) {
-    grade_the_class("en", "--lang en", "diagnosis");
-}
-
-TEST(Stage6, InRussianOnTheSecondModel) {
-    grade_the_class("ru", "--lang ru --model " + quoted((source_dir / "assets/short_human").string()),
-                    "diagnosis_ru");
-}
-
-// The student kit's grader has no reference: its golden data hold stage 6's answers (grade
-// --write-golden records them whatever the config), and give the same verdicts.
-TEST(Stage6, InPublicModeAsTheKitGradesIt) {
+// As the student kit grades: its grader has no reference, and its golden data hold stage 6's answers
+// and its mistake models' (grade --write-golden records them whatever the config).
+TEST(Stage6, EachMistakeIsNamedAndEachCorrectWayGetsFullMarksInPublicMode) {
     grade_the_class("public", "--lang en --golden " + quoted(GOLDEN_FILE), "diagnosis");
+}
+
+// Against the reference and the instructor's mistake models, on another rig, in Russian. With one
+// image time and two random poses: the stages besides stage 6 are the reference's here, and this
+// keeps their share of the grading small.
+TEST(Stage6, InRussianOnTheSecondModelAgainstTheReference) {
+    grade_the_class("ru", "--lang ru --model " + quoted((source_dir / "assets/short_human").string()),
+                    "diagnosis_ru", json{{"image_times", {0.3}}, {"random_poses", 2}});
 }
 
 // Off by default: a submission with skinning_dq.vert is graded on the five stages only, and the

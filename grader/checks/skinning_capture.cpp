@@ -18,6 +18,11 @@ void put_test_matrices(fw::byte_writer& request, const test_matrices& m) {
     for (const glm::mat4& matrix : {m.model, m.view, m.projection}) put_mat4(request, matrix);
 }
 
+skinned rest_pose_of(const vertex& v, const test_matrices& m) {
+    const glm::vec4 placed = m.model * glm::vec4(v.position, 1.f);
+    return {glm::vec3(placed), glm::normalize(glm::mat3(m.model) * v.normal), m.projection * m.view * placed};
+}
+
 std::string skinning_request(const test_matrices& m, const std::vector<std::uint32_t>& vertices,
                              const std::vector<std::vector<bone_pose>>& sets) {
     fw::byte_writer request;

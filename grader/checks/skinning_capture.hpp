@@ -5,6 +5,7 @@
 #include "checks/context.hpp"
 #include "math/bone_pose.hpp"
 #include "model/byte_writer.hpp"
+#include "model/model.hpp"
 
 #include <glm/glm.hpp>
 
@@ -34,6 +35,9 @@ test_matrices test_camera();
 // The three matrices, as the skinning requests (and the mistake models' of them) begin: model,
 // view, projection.
 void put_test_matrices(fw::byte_writer& request, const test_matrices& m);
+
+// What the untouched skeleton's shader outputs for `v`: the rest pose, moved by `model`.
+skinned rest_pose_of(const vertex& v, const test_matrices& m);
 
 // The skinning task's request: the matrices, the vertices asked, then each set of bone transforms.
 std::string skinning_request(const test_matrices& m, const std::vector<std::uint32_t>& vertices,

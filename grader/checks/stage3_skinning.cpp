@@ -365,11 +365,9 @@ glm::vec4 skin_vertex(const vertex& v, const bone_moves& moves, const std::vecto
     return cameras[rule.camera].matrix(m) * glm::vec4(sum, 1.f);
 }
 
-// What the untouched skeleton's shader outputs for `v`: the rest pose, moved by `model`.
+// What the untouched skeleton's shader outputs for `v`, as output_of gives it.
 glm::vec4 rest_pose_output(const vertex& v, const test_matrices& m, int part) {
-    if (part == normals) return glm::vec4(glm::normalize(glm::mat3(m.model) * v.normal), 0.f);
-    const glm::vec4 placed = m.model * glm::vec4(v.position, 1.f);
-    return part == world ? glm::vec4(glm::vec3(placed), 0.f) : cameras[0].matrix(m) * placed;
+    return output_of(rest_pose_of(v, m), part);
 }
 
 float tolerance_of(const float (&tol)[2], int part) {

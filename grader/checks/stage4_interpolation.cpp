@@ -357,8 +357,7 @@ std::optional<weight_function> weights_taken(const std::vector<interpolation_cas
             if (!close(part(cases[i].a), part(got[i]), tol + 2 * least_separation)) return std::nullopt;
             continue;
         }
-        if (!lies_at(part(cases[i].a), part(cases[i].b), part(got[i]), at->w.w, tol))
-            return std::nullopt;
+        if (!lies_at(part(cases[i].a), part(cases[i].b), part(got[i]), at->w.w, tol)) return std::nullopt;
         other_than_t |= std::abs(at->w.w - cases[i].t) > at->w.precision;
     }
     if (!other_than_t) return std::nullopt;

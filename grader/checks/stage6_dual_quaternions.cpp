@@ -96,6 +96,8 @@ const std::array<words, dq_normal_way_count> normal_ways{
     },
     linear_blend_words,
 };
+// The normal ways whose words name the normals themselves: said without "normals: " before them.
+constexpr std::size_t normals_translated = 3, normals_not_skinned = 4;
 
 // The vertices graded: those between two bones, where dual quaternions differ from the linear
 // blend; every one in the hidden checks, an even spread of at most public_vertex_count in the public.
@@ -208,7 +210,8 @@ check_result check_stage6(const grading_context& context,
         throw grader_error(tr("the reference failed stage 6: {0}", {expected_reply.problem}));
     const std::vector<frame> expected =
         read_frames(expected_reply.payload, sets.size(), graded.size()).frames;
-    // Where the mistake models are tried: an even spread of the graded vertices.
+    // Where the mistake models are tried: an even spread of the graded vertices. Asked whatever the
+    // student handed in (as stage 3's), so that the reference's grading records them for the kit.
     std::vector<std::size_t> searched_at;
     std::vector<std::uint32_t> searched;
     const std::size_t n = std::min(searched_vertex_count, graded.size());
@@ -239,11 +242,9 @@ check_result check_stage6(const grading_context& context,
     bool unskinned = true;
     for (std::size_t k = 0; k < got.frames.size() && unskinned; ++k)
         for (std::size_t i = 0; i < graded.size() && unskinned; ++i) {
-            const vertex& v = vertices[graded[i]];
-            unskinned = glm::length(glm::vec3(matrices.model * glm::vec4(v.position, 1.f)) -
-                                    got.frames[k][i].position) <= tol[world] &&
-                        glm::length(glm::normalize(glm::mat3(matrices.model) * v.normal) -
-                                    got.frames[k][i].normal) <= tol[normals];
+            const skinned rest = rest_pose_of(vertices[graded[i]], matrices);
+            unskinned = glm::length(rest.position - got.frames[k][i].position) <= tol[world] &&
+                        glm::length(rest.normal - got.frames[k][i].normal) <= tol[normals];
         }
     if (unskinned)
         return failed(result, verdict::not_implemented,
@@ -260,8 +261,8 @@ check_result check_stage6(const grading_context& context,
         parts.push_back(tr("positions: {0}",
                            {point_way ? point_ways[point_way]() : tr("they differ from the reference's")}));
     if (!right[normals] && !one_mistake)
-        parts.push_back(normal_way == 3 || normal_way == 4
-                            ? normal_ways[normal_way]() // they name the normals
+        parts.push_back(normal_way == normals_translated || normal_way == normals_not_skinned
+                            ? normal_ways[normal_way]()
                             : tr("normals: {0}", {normal_way ? normal_ways[normal_way]()
                                                              : tr("they differ from the reference's")}));
     if (right[world] && !right[drawn])

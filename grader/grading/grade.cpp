@@ -174,6 +174,7 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
     std::optional<task_runner> reference_runners[2]; // skinning.vert, skinning_dq.vert
     std::optional<with_dq_reference> reference;
     if (!golden) {
+        const std::string salt = reference_salt(request, model_dir);
         for (int k = 0; k < 2; ++k) {
             reference_runners[k].emplace(request.recipe, request.recipe.reference_library_dir,
                                          request.recipe.source_dir / (k == 0 ? "reference/skinning.vert"
@@ -181,7 +182,7 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
                                          model_dir, work / (k == 0 ? "reference" : "reference-dq"), s.limits,
                                          s.box);
             reference_runners[k]->cache_replies(request.cache_dir / "reference-replies",
-                                                reference_salt(request, model_dir) + (k == 0 ? "" : "-dq"));
+                                                salt + (k == 0 ? "" : "-dq"));
             reference_runners[k]->keep_compiled_shaders(request.cache_dir);
         }
         reference.emplace(*reference_runners[0], *reference_runners[1]);
@@ -212,31 +213,35 @@ std::vector<check_result> grade_on(const grading_setup& s, const grader_config& 
     // Stage 6 is a bonus, graded where the config gives it points; the golden data hold its answers
     // whatever the config, so that the kit can grade it.
     const bool stage6 = config.graded("stage6"), stage6_asked = stage6 || record;
-    std::vector<check_result> checks = run_checks(
-        {
-            compiled([&] { return check_stage1(context, reference_globals); }, "stage1",
-                     tr("Stage 1. Static pose")),
-            compiled([&] { return check_stage2(context); }, "stage2", tr("Stage 2. Bone uniforms")),
-            [&] {
-                return check_stage3(context, reference_globals);
-            }, // the shader alone: graded whatever the C++ does
-            compiled([&] { return check_stage4(context); }, "stage4",
-                     tr("Stage 4. Interpolation between the poses")),
-            compiled([&] { return check_stage5(context); }, "stage5", tr("Stage 5. Easing")),
-            compiled([&] { return check_images(context); }, "images", tr("Images: the whole animation")),
-            [&] { return stage6_asked ? check_stage6(context, reference_globals) : check_result{}; },
-        },
-        {2, 5, 6, 1, 0, 3, 4}); // stage 3 and the images render hundreds of thousands of vertices
-    if (!stage6) checks.pop_back();
+    std::vector<check> list{
+        compiled([&] { return check_stage1(context, reference_globals); }, "stage1",
+                 tr("Stage 1. Static pose")),
+        compiled([&] { return check_stage2(context); }, "stage2", tr("Stage 2. Bone uniforms")),
+        [&] {
+            return check_stage3(context, reference_globals);
+        }, // the shader alone: graded whatever the C++ does
+        compiled([&] { return check_stage4(context); }, "stage4",
+                 tr("Stage 4. Interpolation between the poses")),
+        compiled([&] { return check_stage5(context); }, "stage5", tr("Stage 5. Easing")),
+        compiled([&] { return check_images(context); }, "images", tr("Images: the whole animation")),
+    };
+    std::vector<std::size_t> order{2, 5, 1, 0,
+                                   3, 4}; // stage 3 and the images render hundreds of thousands of vertices
+    if (stage6_asked) {
+        list.push_back([&] { return check_stage6(context, reference_globals); }); // the shader alone too
+        order.insert(order.begin() + 2, list.size() - 1);
+    }
+    std::vector<check_result> checks = run_checks(std::move(list), order);
+    if (stage6_asked && !stage6) checks.pop_back(); // asked for the golden data only
 
     // The untouched skeleton draws the rest pose: that is not a wrong picture, it is no work yet.
-    check_result& images = checks[5];
-    const bool nothing_done = std::all_of(checks.begin(), checks.begin() + 5, [](const check_result& c) {
-        return c.outcome == verdict::not_implemented;
-    });
-    if (nothing_done && images.outcome == verdict::fail)
-        images.outcome = verdict::not_implemented, images.diagnosis = tr("not implemented yet"),
-        images.details.clear();
+    const auto images =
+        std::find_if(checks.begin(), checks.end(), [](const check_result& c) { return c.id == "images"; });
+    const bool nothing_done = std::all_of(
+        checks.begin(), images, [](const check_result& c) { return c.outcome == verdict::not_implemented; });
+    if (nothing_done && images->outcome == verdict::fail)
+        images->outcome = verdict::not_implemented, images->diagnosis = tr("not implemented yet"),
+        images->details.clear();
     if (record) *record = recorder->recorded(golden_about(config, request.model, model_dir));
     return checks;
 }

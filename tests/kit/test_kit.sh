@@ -134,14 +134,13 @@ grade() { # OUT EXPECTED_STATUS EXPECTED [OPTIONS...]
   local status=0 out=$1 expected_status=$2 expected=$3
   shift 3
   (cd "$student_kit" && build/default/grader/grade --no-colour --out "$out" "$@") >"$out.log" 2>&1 || status=$?
-  set -- "$out" "$expected_status" "$expected"
-  if [ "$status" -ne "$2" ] || [ ! -f "$1/report.json" ]; then
-    cat "$1.log"
-    fail "grade --out $1 exited with $status, not $2"
+  if [ "$status" -ne "$expected_status" ] || [ ! -f "$out/report.json" ]; then
+    cat "$out.log"
+    fail "grade --out $out exited with $status, not $expected_status"
   fi
   local wrong
-  wrong=$(unexpected_checks "$1/report.json" "$3")
-  [ -z "$wrong" ] || { cat "$1.log"; fail "$1/report.json, not as expected ($3):"$'\n'"$wrong"; }
+  wrong=$(unexpected_checks "$out/report.json" "$expected")
+  [ -z "$wrong" ] || { cat "$out.log"; fail "$out/report.json, not as expected ($expected):"$'\n'"$wrong"; }
 }
 echo "== grade the untouched skeleton: 0 points and \"not implemented yet\" on every check"
 grade "$unpacked/grade-skeleton" 1 skeleton
